@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.18)
+project(cohdem VERSION 0.1.0 LANGUAGES CXX C)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# COHDEM_CUDA: the kernels, their tests and the benchmark only, compiled by nvcc_wrapper for a
+# CUDA-enabled Kokkos. The host layers (HDF5, CHOLMOD, FFTW, OSMesa) stay in the CPU build.
+option(COHDEM_CUDA "Build the CUDA variant (kernels, kernel tests, benchmark)" OFF)
+option(COHDEM_TESTS "Build the tests" ON)
+
+include(cmake/Dependencies.cmake)
+
+set(COHDEM_WARNINGS -Wall -Wextra)
+if(COHDEM_CUDA)
+  set(COHDEM_WARNINGS -Xcompiler=-Wall,-Wextra)
+endif()
+
+add_subdirectory(kernels)
+if(NOT COHDEM_CUDA)
+  add_subdirectory(host)
+  add_subdirectory(render)
+endif()
+add_subdirectory(apps)
+if(COHDEM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,99 @@
+#pragma once
+// A scene: material, grains, sample, loading program, numerics, equilibrium tolerances and
+// outputs, read from a TOML file. Values are in any consistent unit system; the defaults are
+// SPEC's, in units of the largest diameter a, the mass m of a disk of diameter a, and F0.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "kernels/contact_law.hpp"
+
+namespace cohdem {
+
+// A scene that cannot be used; the message names the key and the allowed range.
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct MaterialSpec {
+  double k_n = 1e5;    // [material] K_N > 0
+  double k_t = -1;     // [material] K_T > 0, default K_N (negative here = not given)
+  double k_r = -1;     // [material] K_R >= 0, default 1e-4 K_N a^2
+  double mu = 0.5;     // [material] mu >= 0
+  double mu_r = 0.0;   // [material] mu_R >= 0 (0: no rolling resistance)
+  double e_n = 0.015;  // [material] e_N in (0, 1]
+  double f0 = 1.0;     // [material] F0 >= 0 (0: cohesionless)
+  double d0 = 1e-3;    // [material] D0 > 0 when F0 > 0
+};
+
+struct GrainsSpec {
+  double d_max = 1.0;     // [grains] d_max = a > 0
+  double d_min = 0.5;     // [grains] d_min in (0, d_max]
+  double mass_max = 1.0;  // [grains] mass_max = m, mass of a disk of diameter a, > 0
+};
+
+struct SampleSpec {
+  std::string type = "random";  // [sample] type: "random" (non-overlapping disks)
+  int n = 1400;                 // [sample] N >= 2
+  double phi = 0.36;            // [sample] phi: initial solid fraction in (0, 0.5]
+  std::uint64_t seed = 1;       // [sample] seed
+};
+
+// Exactly one of [program] P_star (= a P / F0, needs F0 > 0), P_over_KN or P (absolute).
+struct ProgramSpec {
+  std::string type = "compress";  // [program] type: "compress" (to P, then equilibrate)
+  double pressure = 0.0;          // resolved absolute pressure P >= 0
+  double max_time = 2e4;          // [program] max_time > 0: time budget in units of T0
+  bool stop_on_failure = true;    // [program] on_failure = "stop" | "continue"
+};
+
+struct NumericsSpec {
+  double dt_fraction = 0.05;     // [numerics] dt_fraction: dt / sqrt(m_min / K_N), in (0, stability]
+  double skin = 0.1;             // [numerics] skin: Verlet skin in units of a, > 0
+  double inertia_number = 0.05;  // [numerics] I_a = eps_dot_max T0, > 0
+  double cell_mass = 1.0;        // [numerics] cell_mass: in units of the total grain mass, > 0
+  double cell_damping = 0.0;     // [numerics] cell_damping: >= 0, in units of 1/T0
+  int check_every = 100;         // [numerics] check_every: steps between equilibrium checks >= 1
+};
+
+struct EquilibriumSpec {  // tolerance factors of SPEC section 5, all > 0
+  double force = 1e-5;    // [equilibrium] force: in units of F1
+  double moment = 1e-5;   // [equilibrium] moment: in units of F1 a
+  double stress = 1e-5;   // [equilibrium] stress: in units of F1 / a
+  double kinetic = 5e-8;  // [equilibrium] kinetic: per grain, in units of F1 a
+};
+
+struct OutputSpec {
+  std::string file = "cohdem_run.h5";  // [output] file (relative to the working directory)
+  int timeseries_every = 1000;         // [output] timeseries_every: steps between rows >= 1
+  double progress_seconds = 5.0;       // [output] progress_seconds: between progress lines, >= 0
+};
+
+struct Scene {
+  std::string text;    // the TOML source, stored with every output
+  std::string source;  // file name, for messages
+  MaterialSpec material;
+  GrainsSpec grains;
+  SampleSpec sample;
+  ProgramSpec program;
+  NumericsSpec numerics;
+  EquilibriumSpec equilibrium;
+  OutputSpec output;
+
+  // Derived quantities.
+  ContactParams contact_params() const;
+  double m_min() const;         // mass of the smallest disk, m (d_min / a)^2
+  double time_step() const;     // dt_fraction sqrt(m_min / K_N)
+  double inertial_time() const; // T0 = sqrt(a m / F0), or sqrt(m / P) without adhesion
+  double force_scale() const;   // F1 = max(F0, P a)
+};
+
+// Parses and validates a scene. Throws SceneError naming the key and the allowed range.
+Scene parse_scene(const std::string& toml_text, const std::string& source_name);
+Scene load_scene(const std::string& path);
+
+// Largest stable dt_fraction for this material and grains (see docs/NUMERICS.md).
+double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains);
+
+}  // namespace cohdem

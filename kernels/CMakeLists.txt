@@ -1,0 +1,13 @@
+# Kokkos kernels and structure-of-arrays storage. Depends on Kokkos only.
+add_library(cohdem_kernels STATIC
+  particles.cpp
+  contacts.cpp
+  neighbor_list.cpp
+  pair_forces.cpp
+  integrator.cpp
+  chunk_sums.cpp
+  snapshot.cpp
+  dem_core.cpp)
+target_include_directories(cohdem_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(cohdem_kernels PUBLIC Kokkos::kokkos)
+target_compile_options(cohdem_kernels PRIVATE ${COHDEM_WARNINGS})

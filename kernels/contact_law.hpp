@@ -1,0 +1,78 @@
+#pragma once
+// The contact law of one pair (SPEC section 3) as a value type with inline pieces, callable from
+// a kernel or from a unit test with two disks. Sign convention: normal forces positive in
+// compression; F_T is the component along t = n rotated by +90 degrees of the force on j from i.
+#include "device_math.hpp"
+
+namespace cohdem {
+
+struct ContactParams {
+  double k_n = 1e5;      // normal stiffness K_N
+  double k_t = 1e5;      // tangential stiffness K_T
+  double k_r = 10.0;     // rolling stiffness K_R
+  double mu = 0.5;       // Coulomb friction coefficient
+  double mu_r = 0.0;     // rolling friction length mu_R (0 disables rolling resistance)
+  double f0 = 1.0;       // adhesion force F0 (0 disables adhesion)
+  double d0 = 1e-3;      // range of the distant attraction D0
+  double zeta = 0.8;     // damping ratio of the normal dashpot, from e_N
+};
+
+// Contact state bits stored per pair.
+enum ContactState : unsigned char {
+  kNoInteraction = 0,
+  kDistant = 1,        // 0 <= h < D0: adhesion only
+  kContact = 2,        // h < 0
+  kSliding = 4,        // |F_T| at mu F_N^e
+  kRollingLimit = 8,   // |Gamma| at mu_R F_N^e
+};
+
+template <bool Adhesion, bool Rolling>
+struct ContactLaw {
+  static constexpr bool adhesion = Adhesion;
+  static constexpr bool rolling = Rolling;
+  ContactParams p;
+
+  // Largest positive gap that still interacts.
+  KOKKOS_INLINE_FUNCTION double range() const { return Adhesion ? p.d0 : 0.0; }
+
+  KOKKOS_INLINE_FUNCTION double elastic(double h) const { return h < 0.0 ? -p.k_n * h : 0.0; }
+
+  KOKKOS_INLINE_FUNCTION double attraction(double h) const {
+    if (!Adhesion) return 0.0;
+    if (h <= 0.0) return -p.f0;
+    if (h < p.d0) return -p.f0 * (1.0 - h / p.d0);
+    return 0.0;
+  }
+
+  // alpha_N = 2 zeta sqrt(m_ij K_N); acts only in contact.
+  KOKKOS_INLINE_FUNCTION double viscous(double h, double h_rate, double m_i, double m_j) const {
+    if (h >= 0.0) return 0.0;
+    const double m_ij = m_i * m_j / (m_i + m_j);
+    return -2.0 * p.zeta * dm::sqrt(m_ij * p.k_n) * h_rate;
+  }
+
+  // Incremental tangential force, clipped by the elastic normal force. Sets *sliding when clipped.
+  KOKKOS_INLINE_FUNCTION double tangential(double f_t, double slip_increment, double f_ne,
+                                           bool* sliding) const {
+    f_t -= p.k_t * slip_increment;
+    const double bound = p.mu * f_ne;
+    *sliding = false;
+    if (f_t > bound) { f_t = bound; *sliding = true; }
+    if (f_t < -bound) { f_t = -bound; *sliding = true; }
+    return f_t;
+  }
+
+  // Incremental rolling moment from the relative rotation increment (omega_i - omega_j) dt.
+  KOKKOS_INLINE_FUNCTION double rolling_moment(double gamma, double rotation_increment, double f_ne,
+                                               bool* limit) const {
+    *limit = false;
+    if (!Rolling) return 0.0;
+    gamma -= p.k_r * rotation_increment;
+    const double bound = p.mu_r * f_ne;
+    if (gamma > bound) { gamma = bound; *limit = true; }
+    if (gamma < -bound) { gamma = -bound; *limit = true; }
+    return gamma;
+  }
+};
+
+}  // namespace cohdem

@@ -1,0 +1,88 @@
+#include "dem_core.hpp"
+
+#include <cmath>
+
+#include "integrator.hpp"
+#include "pair_forces.hpp"
+
+namespace cohdem {
+namespace {
+
+const std::vector<bool> kPairIsMax(kPairSlots, false);
+const std::vector<bool> kParticleIsMax = {false, false, true, true, true};
+
+}  // namespace
+
+DemCore::DemCore(const ContactParams& params, const NeighborSettings& neighbors)
+    : params_(params), neighbors_(neighbors) {}
+
+void DemCore::set_contacts(const ContactSnapshot& contacts) {
+  copy_to_device(contacts, particles_.size(), contacts_);
+  list_valid_ = false;
+}
+
+void DemCore::ensure_partials() {
+  const int pair_chunks = std::max(1, chunk_count(contacts_.size()));
+  if (int(pair_partials_.extent(0)) != pair_chunks) {
+    pair_partials_ = PartialsView("pair_partials", pair_chunks, kPairSlots);
+  }
+  const int particle_chunks = std::max(1, chunk_count(particles_.size()));
+  if (int(particle_partials_.extent(0)) != particle_chunks) {
+    particle_partials_ = PartialsView("particle_partials", particle_chunks, kParticleSlots);
+  }
+}
+
+StepTotals DemCore::evaluate(const PeriodicCell& cell) {
+  Kokkos::deep_copy(particles_.predicted_velocity(), particles_.velocity());
+  return forces_and_kick(0.0, cell, cell, 0.0);
+}
+
+StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell& after) {
+  ensure_partials();
+  double max_displacement = 0.0;
+  if (list_valid_) {
+    kick_and_drift(particles_, dt, mid, after, neighbors_.reference_position(), particle_partials_);
+    max_displacement = std::sqrt(combine_partials(particle_partials_, kParticleIsMax)[kMaxDisplacement2]);
+  } else {
+    Vec2View s_now("s_now", particles_.size());
+    Kokkos::deep_copy(s_now, particles_.reduced_position());
+    kick_and_drift(particles_, dt, mid, after, s_now, particle_partials_);
+  }
+  return forces_and_kick(dt, after, mid, max_displacement);
+}
+
+StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
+                                    double max_displacement) {
+  if (!list_valid_ || neighbors_.needs_rebuild(max_displacement, cell)) {
+    Contacts rebuilt;
+    neighbors_.build(particles_, cell, contacts_, rebuilt);
+    contacts_ = rebuilt;
+    list_valid_ = true;
+  }
+  ensure_partials();
+  // Positions at the end of the step; strain rates of the step for the affine relative velocity.
+  PeriodicCell at_end = cell;
+  at_end.strain_rate[0] = mid.strain_rate[0];
+  at_end.strain_rate[1] = mid.strain_rate[1];
+  compute_pair_forces(params_, particles_, contacts_, at_end, dt, pair_partials_);
+  gather_and_kick(particles_, contacts_, dt, mid, particle_partials_);
+
+  StepTotals t;
+  if (contacts_.size() > 0) {
+    const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
+    t.virial[0][0] = pairs[kVirialXX];
+    t.virial[0][1] = pairs[kVirialXY];
+    t.virial[1][0] = pairs[kVirialYX];
+    t.virial[1][1] = pairs[kVirialYY];
+    t.interacting = int(pairs[kInteracting]);
+    t.touching = int(pairs[kTouching]);
+  }
+  const std::vector<double> parts = combine_partials(particle_partials_, kParticleIsMax);
+  t.kinetic_translation = parts[kKineticTranslation];
+  t.kinetic_rotation = parts[kKineticRotation];
+  t.max_force = std::sqrt(parts[kMaxForce2]);
+  t.max_torque = parts[kMaxTorque];
+  return t;
+}
+
+}  // namespace cohdem

@@ -1,0 +1,54 @@
+#pragma once
+// The particle system as the kernels see it: disks, pair list with history, neighbor search and
+// the step kernels. The cell's motion is decided by the caller (host/), passed in by value.
+#include "chunk_sums.hpp"
+#include "contact_law.hpp"
+#include "neighbor_list.hpp"
+#include "snapshot.hpp"
+
+namespace cohdem {
+
+// Deterministic totals of one force evaluation (and of the kick that follows it).
+struct StepTotals {
+  double virial[2][2] = {{0, 0}, {0, 0}};  // sum over pairs of F_ij^a r_ij^b
+  double kinetic_translation = 0.0, kinetic_rotation = 0.0;
+  double max_force = 0.0, max_torque = 0.0;
+  int interacting = 0;  // pairs with h < D0 (contacts and distant attractions)
+  int touching = 0;     // contacts, h < 0
+};
+
+class DemCore {
+ public:
+  DemCore(const ContactParams& params, const NeighborSettings& neighbors);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  const Contacts& contacts() const { return contacts_; }
+  const ContactParams& params() const { return params_; }
+  const NeighborList& neighbor_list() const { return neighbors_; }
+
+  // Replaces the contact history (restart); the next evaluation rebuilds the list around it.
+  void set_contacts(const ContactSnapshot& contacts);
+
+  // Forces at the current configuration with the velocities as they are and no history
+  // increment (dt = 0).
+  StepTotals evaluate(const PeriodicCell& cell);
+
+  // One velocity-Verlet step of length dt. `mid` holds the mid-step lengths and strain rates of
+  // the cell, `after` its lengths at the end of the step.
+  StepTotals step(double dt, const PeriodicCell& mid, const PeriodicCell& after);
+
+ private:
+  StepTotals forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
+                             double max_displacement);
+  void ensure_partials();
+
+  ContactParams params_;
+  Particles particles_;
+  Contacts contacts_;
+  NeighborList neighbors_;
+  PartialsView pair_partials_, particle_partials_;
+  bool list_valid_ = false;
+};
+
+}  // namespace cohdem

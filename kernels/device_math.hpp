@@ -1,0 +1,17 @@
+#pragma once
+// Math helpers callable on the host and on the device, the same for Kokkos 3.4 and 4.x (whose
+// math functions live in different namespaces).
+#include <Kokkos_Core.hpp>
+#include <math.h>
+
+namespace cohdem::dm {
+
+KOKKOS_INLINE_FUNCTION double sqrt(double x) { return ::sqrt(x); }
+KOKKOS_INLINE_FUNCTION double floor(double x) { return ::floor(x); }
+KOKKOS_INLINE_FUNCTION double abs(double x) { return ::fabs(x); }
+template <class T>
+KOKKOS_INLINE_FUNCTION T min(T a, T b) { return b < a ? b : a; }
+template <class T>
+KOKKOS_INLINE_FUNCTION T max(T a, T b) { return a < b ? b : a; }
+
+}  // namespace cohdem::dm

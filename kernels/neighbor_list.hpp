@@ -1,0 +1,50 @@
+#pragma once
+// Verlet list with a skin, built from a cell list in the deformable periodic cell. The list holds
+// every pair whose gap is below the interaction range plus the skin; it is rebuilt when the
+// largest displacement since the last build, plus the growth of separations due to the cell's own
+// strain, could have brought a pair from outside the list into range.
+#include "contacts.hpp"
+#include "particles.hpp"
+#include "periodic_cell.hpp"
+
+namespace cohdem {
+
+struct NeighborSettings {
+  double range = 0.0;  // interaction range beyond contact (D0 with adhesion, else 0)
+  double skin = 0.1;   // extra gap kept in the list
+  double d_max = 1.0;  // largest diameter
+};
+
+class NeighborList {
+ public:
+  explicit NeighborList(NeighborSettings settings = {}) : settings_(settings) {}
+  const NeighborSettings& settings() const { return settings_; }
+
+  // Builds the pair list of `particles` into `out`, carrying the tangential force and rolling
+  // moment of pairs already present in `previous` (which may be empty). Throws when the cell is
+  // too small for the nearest-image convention.
+  void build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous,
+             Contacts& out);
+
+  // Reference positions and cell lengths of the last build.
+  Vec2View reference_position() const { return s_ref_; }
+  const PeriodicCell& reference_cell() const { return cell_ref_; }
+
+  // True when the list may be missing a pair: 2 max_displacement + strain * cutoff > skin.
+  bool needs_rebuild(double max_displacement, const PeriodicCell& cell) const;
+
+  int builds() const { return builds_; }
+
+ private:
+  NeighborSettings settings_;
+  Vec2View s_ref_;
+  PeriodicCell cell_ref_;
+  IndexView bin_offset_, bin_particles_, bin_of_;
+  int builds_ = 0;
+};
+
+// Reference implementation for tests: all pairs i < j with gap below range + skin, sorted.
+void build_pairs_brute_force(const Particles& particles, const PeriodicCell& cell, double cutoff_gap,
+                             Contacts& out);
+
+}  // namespace cohdem

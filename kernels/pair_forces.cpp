@@ -1,0 +1,25 @@
+#include "pair_forces.hpp"
+
+#include "features.hpp"
+
+namespace cohdem {
+
+void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
+                         const PeriodicCell& cell, double dt, PartialsView pair_partials) {
+  with_contact_law(params, [&](auto law) {
+    using Law = decltype(law);
+    const PairForceKernel<Law> kernel{law, cell, dt,
+                                      particles.reduced_position(), particles.velocity(),
+                                      particles.predicted_velocity(), particles.angular_velocity(),
+                                      particles.diameter(), particles.mass(),
+                                      contacts.first_index(), contacts.second_index(),
+                                      contacts.tangential_force(), contacts.rolling_moment(),
+                                      contacts.normal_force(), contacts.torque_on_first(),
+                                      contacts.torque_on_second(), contacts.pair_force(),
+                                      contacts.state(), pair_partials, contacts.size()};
+    Kokkos::parallel_for("cohdem::pair_forces",
+                         Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())), kernel);
+  });
+}
+
+}  // namespace cohdem

@@ -1,0 +1,39 @@
+#pragma once
+// The rectangular periodic cell as a trivially copyable value: lengths and strain rates.
+#include <Kokkos_Core.hpp>
+#include "device_math.hpp"
+
+namespace cohdem {
+
+struct PeriodicCell {
+  double length[2] = {1.0, 1.0};
+  double strain_rate[2] = {0.0, 0.0};  // dL_a/dt / L_a
+
+  KOKKOS_INLINE_FUNCTION double area() const { return length[0] * length[1]; }
+
+  // Nearest-image wrap of a reduced separation into [-1/2, 1/2).
+  KOKKOS_INLINE_FUNCTION static double wrap_reduced(double ds) {
+    return ds - dm::floor(ds + 0.5);
+  }
+
+  // Real separation r_j - r_i from reduced positions (nearest image).
+  KOKKOS_INLINE_FUNCTION void separation(double sxi, double syi, double sxj, double syj,
+                                         double& rx, double& ry) const {
+    rx = length[0] * wrap_reduced(sxj - sxi);
+    ry = length[1] * wrap_reduced(syj - syi);
+  }
+
+  // Velocity of the affine flow at separation r: (dL/dt L^-1) r.
+  KOKKOS_INLINE_FUNCTION void affine_velocity(double rx, double ry, double& ux, double& uy) const {
+    ux = strain_rate[0] * rx;
+    uy = strain_rate[1] * ry;
+  }
+};
+
+// Reduced coordinate folded back into [0, 1).
+KOKKOS_INLINE_FUNCTION double fold_reduced(double s) {
+  s -= dm::floor(s);
+  return s < 1.0 ? s : 0.0;
+}
+
+}  // namespace cohdem
