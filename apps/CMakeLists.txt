@@ -1,1 +1,14 @@
-
+# The cohdem command-line program. The CUDA variant carries the benchmark only.
+set(app_sources main.cpp command_bench.cpp bench/lammps_data.cpp)
+if(NOT COHDEM_CUDA)
+  list(APPEND app_sources command_run.cpp command_info.cpp)
+endif()
+add_executable(cohdem ${app_sources})
+target_include_directories(cohdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cohdem PRIVATE cohdem_kernels CLI11::CLI11 fmt::fmt)
+target_compile_definitions(cohdem PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(NOT COHDEM_CUDA)
+  target_link_libraries(cohdem PRIVATE cohdem_host)
+  target_compile_definitions(cohdem PRIVATE COHDEM_WITH_HOST)
+endif()
+target_compile_options(cohdem PRIVATE ${COHDEM_WARNINGS})

@@ -1,1 +1,13 @@
-
+# Host layer: stress control, equilibrium, programs, scenes, HDF5 output (later: stiffness
+# matrix with CHOLMOD/Eigen, analysis with FFTW).
+add_library(cohdem_host STATIC
+  cell_control.cpp
+  equilibrium.cpp
+  random_sample.cpp
+  run_file.cpp
+  simulation.cpp
+  scene.cpp
+)
+target_link_libraries(cohdem_host PUBLIC cohdem_kernels cohdem::hdf5 tomlplusplus::tomlplusplus
+  Eigen3::Eigen cohdem::cholmod PkgConfig::FFTW3 fmt::fmt)
+target_compile_options(cohdem_host PRIVATE ${COHDEM_WARNINGS})

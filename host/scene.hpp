@@ -93,7 +93,8 @@ struct Scene {
 Scene parse_scene(const std::string& toml_text, const std::string& source_name);
 Scene load_scene(const std::string& path);
 
-// Largest stable dt_fraction for this material and grains (see docs/NUMERICS.md).
+// Largest stable dt_fraction for this material and grains (docs/SCENES.md, "Time step and
+// stability").
 double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains);
 
 }  // namespace cohdem

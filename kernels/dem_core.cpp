@@ -32,9 +32,9 @@ void DemCore::ensure_partials() {
   }
 }
 
-StepTotals DemCore::evaluate(const PeriodicCell& cell) {
+StepTotals DemCore::evaluate(const PeriodicCell& cell, double increment_dt) {
   Kokkos::deep_copy(particles_.predicted_velocity(), particles_.velocity());
-  return forces_and_kick(0.0, cell, cell, 0.0);
+  return forces_and_kick(increment_dt, cell, cell, 0.0, /*kick=*/false);
 }
 
 StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell& after) {
@@ -48,11 +48,11 @@ StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell&
     Kokkos::deep_copy(s_now, particles_.reduced_position());
     kick_and_drift(particles_, dt, mid, after, s_now, particle_partials_);
   }
-  return forces_and_kick(dt, after, mid, max_displacement);
+  return forces_and_kick(dt, after, mid, max_displacement, /*kick=*/true);
 }
 
 StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
-                                    double max_displacement) {
+                                    double max_displacement, bool kick) {
   if (!list_valid_ || neighbors_.needs_rebuild(max_displacement, cell)) {
     Contacts rebuilt;
     neighbors_.build(particles_, cell, contacts_, rebuilt);
@@ -65,7 +65,7 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   at_end.strain_rate[0] = mid.strain_rate[0];
   at_end.strain_rate[1] = mid.strain_rate[1];
   compute_pair_forces(params_, particles_, contacts_, at_end, dt, pair_partials_);
-  gather_and_kick(particles_, contacts_, dt, mid, particle_partials_);
+  gather_and_kick(particles_, contacts_, kick ? dt : 0.0, mid, particle_partials_);
 
   StepTotals t;
   if (contacts_.size() > 0) {

@@ -30,9 +30,10 @@ class DemCore {
   // Replaces the contact history (restart); the next evaluation rebuilds the list around it.
   void set_contacts(const ContactSnapshot& contacts);
 
-  // Forces at the current configuration with the velocities as they are and no history
-  // increment (dt = 0).
-  StepTotals evaluate(const PeriodicCell& cell);
+  // Forces at the current configuration with the velocities as they are, nothing moved. The
+  // history advances by the relative displacements `velocity * increment_dt` (0: unchanged);
+  // used to start a run and to test the contact law under prescribed kinematics.
+  StepTotals evaluate(const PeriodicCell& cell, double increment_dt = 0.0);
 
   // One velocity-Verlet step of length dt. `mid` holds the mid-step lengths and strain rates of
   // the cell, `after` its lengths at the end of the step.
@@ -40,7 +41,7 @@ class DemCore {
 
  private:
   StepTotals forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
-                             double max_displacement);
+                             double max_displacement, bool kick);
   void ensure_partials();
 
   ContactParams params_;

@@ -48,10 +48,18 @@ if [ "$backend" = cuda ]; then
     -DCMAKE_CXX_COMPILER="$src/bin/nvcc_wrapper"
     "-DCMAKE_CXX_FLAGS=-arch=sm_80 -Xcompiler -Wno-deprecated-declarations")
 fi
-say "building Kokkos ($backend)"
+# run LOG CMD...: CMD's output goes to LOG (nvcc's warnings come on stderr); on failure, show
+# its end and stop.
+run() {
+  local log=$1; shift
+  "$@" >"$log" 2>&1 || { tail -n 40 "$log" >&2; echo "build_kokkos.sh: failed, see $log" >&2; exit 1; }
+}
+say "building Kokkos ($backend), logs in $cache/kokkos-$backend-*.log"
+start=$SECONDS
 rm -rf "$bdir"
-cmake -S "$src" -B "$bdir" "${opts[@]}" >"$cache/kokkos-$backend-configure.log"
-cmake --build "$bdir" -j "$(nproc)" >"$cache/kokkos-$backend-build.log"
-cmake --install "$bdir" >/dev/null
+run "$cache/kokkos-$backend-configure.log" cmake -S "$src" -B "$bdir" "${opts[@]}"
+run "$cache/kokkos-$backend-build.log" cmake --build "$bdir" -j "$(nproc)"
+rm -rf "$cache/kokkos-$backend"
+run "$cache/kokkos-$backend-install.log" cmake --install "$bdir"
 rm -rf "$bdir"
-say "installed into $cache/kokkos-$backend"
+say "installed into $cache/kokkos-$backend ($((SECONDS - start)) s)"

@@ -55,6 +55,13 @@ kokkos_has_backend() {  # prefix backend
   esac
 }
 
+if [ $backend = cuda ]; then
+  # nvcc_wrapper calls the nvcc on PATH: the CUDA toolkit need not be on it already.
+  nvcc=${CUDACXX:-$(command -v nvcc || echo /usr/local/cuda/bin/nvcc)}
+  [ -x "$nvcc" ] || { echo "setup.sh: --cuda needs the CUDA toolkit: no nvcc at $nvcc (set CUDACXX)" >&2; exit 1; }
+  export CUDACXX=$nvcc PATH="$(dirname "$nvcc"):$PATH"
+fi
+
 kokkos_prefix=""
 if [ -n "${Kokkos_ROOT:-}" ]; then
   kokkos_has_backend "$Kokkos_ROOT" $backend ||
@@ -63,7 +70,9 @@ if [ -n "${Kokkos_ROOT:-}" ]; then
   say "using Kokkos from Kokkos_ROOT=$kokkos_prefix"
 else
   kokkos_prefix="$cache/kokkos-$backend"
-  if kokkos_has_backend "$kokkos_prefix" $backend; then
+  # A cached CUDA Kokkos must be one that build_kokkos.sh patched (patch_kokkos_cuda13.py).
+  if kokkos_has_backend "$kokkos_prefix" $backend &&
+     { [ $backend != cuda ] || grep -q 'cohdem: patched for CUDA 13' "$kokkos_prefix/bin/nvcc_wrapper"; }; then
     say "reusing Kokkos ($backend) in $kokkos_prefix"
   else
     "$root/scripts/build_kokkos.sh" $backend "$cache"

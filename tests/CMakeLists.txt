@@ -1,1 +1,42 @@
+# Each test program is registered once per OpenMP thread count (1 and 2), so every physics
+# assertion also runs single- and multi-threaded.
+add_library(cohdem_test_main STATIC kokkos_gtest_main.cpp)
+target_link_libraries(cohdem_test_main PUBLIC GTest::gtest Kokkos::kokkos)
 
+# cohdem_add_test(NAME SOURCES ... LIBS ...)
+function(cohdem_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE cohdem_test_main ${T_LIBS})
+  target_compile_options(${name} PRIVATE ${COHDEM_WARNINGS})
+  target_compile_definitions(${name} PRIVATE COHDEM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  foreach(threads 1 2)
+    add_test(NAME ${name}_t${threads} COMMAND ${name})
+    set_tests_properties(${name}_t${threads} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false")
+  endforeach()
+endfunction()
+
+# Kernel tests (also built in the CUDA variant).
+cohdem_add_test(test_pair_dynamics SOURCES test_pair_dynamics.cpp LIBS cohdem_kernels)
+cohdem_add_test(test_contact_law SOURCES test_contact_law.cpp LIBS cohdem_kernels)
+cohdem_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS cohdem_kernels)
+cohdem_add_test(test_conservation SOURCES test_conservation.cpp LIBS cohdem_kernels)
+
+# Bitwise determinism across thread counts: the same run with 1 and 2 threads, digests compared.
+add_executable(determinism_probe determinism_probe.cpp)
+target_link_libraries(determinism_probe PRIVATE cohdem_kernels)
+target_compile_options(determinism_probe PRIVATE ${COHDEM_WARNINGS})
+foreach(threads 1 2)
+  add_test(NAME determinism_run_t${threads} COMMAND determinism_probe digest_t${threads}.txt)
+  set_tests_properties(determinism_run_t${threads} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads}"
+                       FIXTURES_SETUP determinism_t${threads})
+endforeach()
+add_test(NAME determinism_same_digest COMMAND ${CMAKE_COMMAND} -E compare_files digest_t1.txt digest_t2.txt)
+set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "determinism_t1;determinism_t2")
+
+if(NOT COHDEM_CUDA)
+  cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host)
+  # Host-layer tests.
+  cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
+endif()

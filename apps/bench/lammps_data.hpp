@@ -1,0 +1,17 @@
+#pragma once
+// Reader of the LAMMPS data files (atom_style sphere, 2D) of the peer benchmark states.
+#include <string>
+
+#include "kernels/snapshot.hpp"
+
+namespace cohdem::app {
+
+struct PeerState {
+  ParticleSnapshot particles;  // reduced positions; masses m = d^2 (areal density 4/pi)
+  double length[2] = {0, 0};
+};
+
+// Throws std::runtime_error naming the file and line on malformed input.
+PeerState read_lammps_data(const std::string& path);
+
+}  // namespace cohdem::app

@@ -1,0 +1,128 @@
+// `cohdem bench`: particle-steps per second of the step kernels on the peer benchmark states,
+// for several sizes, workloads and thread counts. Each measurement runs in a child process,
+// since Kokkos fixes its thread count once per process.
+#include <fmt/core.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "bench/lammps_data.hpp"
+#include "commands.hpp"
+#include "kernels/dem_core.hpp"
+
+namespace cohdem::app {
+namespace {
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string default_data_dir() {
+  for (const char* c : {COHDEM_SOURCE_DIR "/../shared/peers/lammps/data", "../shared/peers/lammps/data",
+                        "shared/peers/lammps/data"}) {
+    if (std::filesystem::exists(c)) return c;
+  }
+  return "../shared/peers/lammps/data";
+}
+
+// The contact law of a workload. "A" is the peer model (SPEC material without adhesion, rolling
+// as in the LAMMPS input); the cohesive ones use SPEC's default material with mu_R/a = 0.005.
+ContactParams workload_params(const std::string& state) {
+  ContactParams p;
+  const double l = std::log(0.015);
+  p.zeta = -l / std::sqrt(M_PI * M_PI + l * l);
+  p.k_r = 1e-4 * p.k_n;
+  if (state == "A") {
+    p.f0 = 0.0;
+    p.mu_r = 0.01;
+  } else {
+    p.f0 = 1.0;
+    p.mu_r = 0.005;
+  }
+  return p;
+}
+
+int run_child(const BenchOptions& o) {
+  const std::string file = (o.data_dir.empty() ? default_data_dir() : o.data_dir) + "/state" +
+                           o.child_state.substr(0, 1) + "_" + std::to_string(o.child_n) + ".data";
+  const PeerState peer = read_lammps_data(file);
+  const ContactParams params = workload_params(o.child_state);
+  DemCore core(params, NeighborSettings{params.f0 > 0 ? params.d0 : 0.0, 0.1, 1.0});
+  copy_to_device(peer.particles, core.particles());
+  PeriodicCell cell;
+  cell.length[0] = peer.length[0];
+  cell.length[1] = peer.length[1];
+  const double dt = 0.05 * std::sqrt(0.25 / params.k_n);  // the peer's time step
+  core.evaluate(cell);
+  for (int k = 0; k < 500; ++k) core.step(dt, cell, cell);  // warm-up
+  const int builds_before = core.neighbor_list().builds();
+  const auto t0 = std::chrono::steady_clock::now();
+  StepTotals t;
+  for (int k = 0; k < o.steps; ++k) t = core.step(dt, cell, cell);
+  Kokkos::fence();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("RESULT %s %d %d %d %.6f %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n,
+              ExecSpace().concurrency(), o.steps, seconds, double(o.child_n) * o.steps / seconds,
+              core.neighbor_list().builds() - builds_before, 2.0 * t.touching / o.child_n, core.contacts().size());
+  return 0;
+}
+
+}  // namespace
+
+int bench_command(const BenchOptions& o, const std::string& self) {
+  if (o.child) return run_child(o);
+  fmt::print("cohdem bench: {} steps per measurement, dt = 0.05 sqrt(m_min/K_N), skin 0.1 a, backend {}\n", o.steps,
+             ExecSpace::name());
+  fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
+             "particle-steps/s", "rebuilds", "z", "pairs");
+  std::map<std::pair<std::string, std::string>, std::map<int, double>> rate;
+  for (const std::string& state : split(o.states)) {
+    for (const std::string& n : split(o.sizes)) {
+      for (const std::string& th : split(o.threads)) {
+        std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {}", self,
+                                      th, n, state, o.steps);
+        if (!o.data_dir.empty()) cmd += fmt::format(" --data '{}'", o.data_dir);
+        FILE* pipe = popen(cmd.c_str(), "r");
+        if (!pipe) throw std::runtime_error("cannot start " + cmd);
+        char buf[512];
+        std::string result;
+        while (std::fgets(buf, sizeof buf, pipe)) {
+          if (std::string(buf).rfind("RESULT", 0) == 0) result = buf;
+        }
+        const int rc = pclose(pipe);
+        if (rc != 0 || result.empty()) {
+          fmt::print(stderr, "cohdem bench: measurement failed: {}\n", cmd);
+          return 1;
+        }
+        std::istringstream in(result.substr(7));
+        std::string st;
+        int nn, threads, steps, rebuilds, pairs;
+        double seconds, ps, z;
+        in >> st >> nn >> threads >> steps >> seconds >> ps >> rebuilds >> z >> pairs;
+        rate[{state, n}][threads] = ps;
+        fmt::print("{:>11} {:>6} {:>7} {:>9.3f} {:>15.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, threads, seconds, ps,
+                   rebuilds, z, pairs);
+        std::fflush(stdout);
+      }
+    }
+  }
+  for (const auto& [key, by_threads] : rate) {
+    if (by_threads.count(1) && by_threads.count(2)) {
+      fmt::print("2-thread efficiency {:>11} N = {:>6}: {:.1f}%\n", key.first, key.second,
+                 100.0 * by_threads.at(2) / (2.0 * by_threads.at(1)));
+    }
+  }
+  return 0;
+}
+
+}  // namespace cohdem::app

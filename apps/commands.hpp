@@ -1,0 +1,29 @@
+#pragma once
+// Subcommands of the cohdem program. Each returns the process exit status.
+#include <string>
+
+namespace cohdem::app {
+
+struct RunOptions {
+  std::string scene_path;
+  std::string output;   // overrides [output] file when not empty
+  bool check_only = false;
+};
+int run_command(const RunOptions& options);
+
+int info_command(const std::string& run_file);
+
+struct BenchOptions {
+  std::string data_dir;       // LAMMPS data files of ../shared/peers/lammps/data
+  std::string sizes = "1400,5600,10976";
+  std::string states = "A,A-cohesive,B-cohesive";
+  std::string threads = "1,2";
+  int steps = 20000;
+  // Child mode: one measurement in this process.
+  bool child = false;
+  int child_n = 0;
+  std::string child_state;
+};
+int bench_command(const BenchOptions& options, const std::string& self_path);
+
+}  // namespace cohdem::app

@@ -1,0 +1,77 @@
+// The cohdem command-line program.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <string>
+
+#include "commands.hpp"
+
+#if defined(_OPENMP)
+#include <omp.h>
+#endif
+
+namespace {
+
+// Kokkos comes up after the command line is parsed, with the requested thread count.
+int with_kokkos(int threads, const std::function<int()>& body) {
+#if defined(_OPENMP)
+  if (threads > 0) omp_set_num_threads(threads);
+#else
+  (void)threads;
+#endif
+  Kokkos::ScopeGuard guard;
+  return body();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace cohdem::app;
+  CLI::App app{"cohdem: discrete-element simulation of cohesive powders in 2D"};
+  app.require_subcommand(1);
+  int threads = 0;
+  app.add_option("--threads", threads, "number of CPU threads (default: OMP_NUM_THREADS or all cores)");
+  int status = 0;
+
+#if defined(COHDEM_WITH_HOST)
+  RunOptions run;
+  auto* run_cmd = app.add_subcommand("run", "run a scene: prepare the sample, apply the loading program");
+  run_cmd->add_option("scene", run.scene_path, "scene file (TOML)")->required();
+  run_cmd->add_option("-o,--output", run.output, "run file to write (default: the scene's [output] file)");
+  run_cmd->add_flag("--check", run.check_only, "validate the scene and print the plan, write nothing");
+  run_cmd->callback([&] { status = with_kokkos(threads, [&] { return run_command(run); }); });
+
+  std::string info_path;
+  auto* info_cmd = app.add_subcommand("info", "summarize a run file: states, cell, pressure, criteria");
+  info_cmd->add_option("file", info_path, "run file (HDF5)")->required();
+  info_cmd->callback([&] { status = info_command(info_path); });
+#endif
+
+  BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand("bench", "throughput of the step kernels (particle-steps per second)");
+  bench_cmd->add_option("--data", bench.data_dir, "folder of the LAMMPS peer states (stateA_N.data, stateB_N.data)");
+  bench_cmd->add_option("--sizes", bench.sizes, "comma-separated N");
+  bench_cmd->add_option("--states", bench.states, "comma-separated workloads: A, A-cohesive, B-cohesive");
+  bench_cmd->add_option("--thread-counts", bench.threads, "comma-separated thread counts");
+  bench_cmd->add_option("--steps", bench.steps, "timed steps per measurement")->check(CLI::PositiveNumber);
+  bench_cmd->add_flag("--child", bench.child, "internal: one measurement in this process")->group("");
+  bench_cmd->add_option("--child-n", bench.child_n)->group("");
+  bench_cmd->add_option("--child-state", bench.child_state)->group("");
+  bench_cmd->callback([&] {
+    if (bench.child) {
+      status = with_kokkos(threads, [&] { return bench_command(bench, argv[0]); });
+    } else {
+      status = bench_command(bench, argv[0]);
+    }
+  });
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return status;
+}

@@ -1,0 +1,44 @@
+#include "equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cohdem {
+
+std::string EquilibriumCheck::failed() const {
+  std::string out;
+  auto add = [&](bool ok, const char* name) {
+    if (!ok) out += (out.empty() ? "" : ", ") + std::string(name);
+  };
+  add(force, "force");
+  add(moment, "moment");
+  add(stress, "stress");
+  add(kinetic, "kinetic");
+  return out;
+}
+
+EquilibriumCriterion::EquilibriumCriterion(const EquilibriumSpec& tol, double f0, double pressure,
+                                           double a, bool stress_controlled)
+    : pressure_(pressure), stress_controlled_(stress_controlled) {
+  const double f1 = std::max(f0, pressure * a);
+  force_tol_ = tol.force * f1;
+  moment_tol_ = tol.moment * f1 * a;
+  stress_tol_ = tol.stress * f1 / a;
+  kinetic_tol_ = tol.kinetic * f1 * a;
+}
+
+EquilibriumCheck EquilibriumCriterion::check(const StepTotals& totals, const double stress[2][2],
+                                             int n_particles) const {
+  EquilibriumCheck c;
+  c.max_force = totals.max_force;
+  c.max_moment = totals.max_torque;
+  c.stress_error = std::max(std::abs(stress[0][0] - pressure_), std::abs(stress[1][1] - pressure_));
+  c.kinetic_per_grain = (totals.kinetic_translation + totals.kinetic_rotation) / n_particles;
+  c.force = c.max_force < force_tol_;
+  c.moment = c.max_moment < moment_tol_;
+  c.stress = !stress_controlled_ || c.stress_error < stress_tol_;
+  c.kinetic = c.kinetic_per_grain < kinetic_tol_;
+  return c;
+}
+
+}  // namespace cohdem

@@ -1,0 +1,36 @@
+#pragma once
+// The equilibrium criterion of SPEC section 5 as one object with explicit tolerances.
+#include <string>
+
+#include "kernels/dem_core.hpp"
+#include "scene.hpp"
+
+namespace cohdem {
+
+struct EquilibriumCheck {
+  bool force = false, moment = false, stress = false, kinetic = false;
+  double max_force = 0, max_moment = 0, stress_error = 0, kinetic_per_grain = 0;  // measured
+  bool converged() const { return force && moment && stress && kinetic; }
+  std::string failed() const;  // names of the criteria that do not hold, "" if none
+};
+
+class EquilibriumCriterion {
+ public:
+  // F1 = max(F0, P a). Without stress control (fixed cell) the stress criterion is not applied.
+  EquilibriumCriterion(const EquilibriumSpec& tolerances, double f0, double pressure, double a,
+                       bool stress_controlled);
+
+  EquilibriumCheck check(const StepTotals& totals, const double stress[2][2], int n_particles) const;
+
+  double force_tolerance() const { return force_tol_; }
+  double moment_tolerance() const { return moment_tol_; }
+  double stress_tolerance() const { return stress_tol_; }
+  double kinetic_tolerance() const { return kinetic_tol_; }
+
+ private:
+  double pressure_;
+  bool stress_controlled_;
+  double force_tol_, moment_tol_, stress_tol_, kinetic_tol_;
+};
+
+}  // namespace cohdem

@@ -1,0 +1,58 @@
+#pragma once
+// The run file: one HDF5 file per run holding the scene text, every saved state (restartable
+// and analysable) and the time series of the cell and energy. Layout: docs/FILE_FORMAT.md.
+//
+// Single writer: one process appends to a given file at a time. Readers never see a partly
+// written file, because every write goes to a copy that is renamed over the original.
+#include <string>
+#include <vector>
+
+#include "host/system_state.hpp"
+
+namespace cohdem {
+
+// One sample of the run's time series (absolute units, as the engine computes them).
+struct TimeSeriesRow {
+  double time = 0, L1 = 0, L2 = 0, sigma1 = 0, sigma2 = 0, kinetic = 0, max_force = 0,
+         max_moment = 0, z = 0;
+};
+
+// Which of the equilibrium criteria of SPEC section 5 held.
+struct EquilibriumFlags {
+  bool force = false, moment = false, stress = false, kinetic = false;
+  bool all() const { return force && moment && stress && kinetic; }
+};
+
+struct StateRecord {
+  SystemState state;
+  std::string label;          // e.g. "P*=0.01"
+  bool equilibrated = false;  // all criteria held
+  EquilibriumFlags criteria;  // which held
+  double wall_seconds = 0;    // time spent reaching it
+};
+
+// Every function throws std::runtime_error naming the path and the problem when the file is
+// missing, not a cohdem run file, truncated or corrupt, or cannot be written.
+class RunFile {
+ public:
+  static constexpr int format_version = 1;
+
+  // Creates a new run file holding the scene text and no state. Never overwrites: throws if
+  // the path exists.
+  static void create(const std::string& path, const std::string& scene_text);
+
+  // Appends one state and the time-series rows since the previous append. Crash-safe: writes a
+  // copy (path + ".tmp"), fsyncs it, renames it over the original, so a crash at any moment
+  // leaves the previous file and every state already saved intact. Throws
+  // std::invalid_argument (file untouched) when the record's arrays have unequal lengths.
+  static void append(const std::string& path, const StateRecord& record,
+                     const std::vector<TimeSeriesRow>& rows);
+
+  static int state_count(const std::string& path);
+  // Throws std::out_of_range, with the valid range in the message, on a bad index.
+  static StateRecord read_state(const std::string& path, int index);
+  static std::vector<TimeSeriesRow> read_timeseries(const std::string& path);
+  static std::string scene_text(const std::string& path);
+};
+
+}  // namespace cohdem

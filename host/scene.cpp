@@ -1,0 +1,371 @@
+// Scene parsing and validation with toml++. Every rule of scene.hpp is checked here, once, so
+// the rest of the engine can trust a Scene; see docs/SCENES.md for the keys and their ranges.
+#include "host/scene.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+#include <toml++/toml.h>
+#include <utility>
+
+namespace cohdem {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kHexagonalPacking = 0.9069;  // pi / (2 sqrt 3): no disk packing is denser
+
+// Unset stiffnesses (negative) resolve to the SPEC defaults; shared by parse and the derived
+// quantities so a hand-built MaterialSpec behaves like a parsed one.
+double tangential_stiffness(const MaterialSpec& m) { return m.k_t < 0 ? m.k_n : m.k_t; }
+double rolling_stiffness(const MaterialSpec& m, const GrainsSpec& g) {
+  return m.k_r < 0 ? 1e-4 * m.k_n * g.d_max * g.d_max : m.k_r;
+}
+double damping_ratio(double e_n) {
+  if (e_n >= 1) return 0.0;  // elastic: no dashpot (and no -0.0)
+  const double l = std::log(e_n);
+  return -l / std::sqrt(kPi * kPi + l * l);
+}
+
+const char* type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a floating-point number";
+    case toml::node_type::boolean: return "a boolean";
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    default: return "a date/time";
+  }
+}
+
+// Reads the keys of one table: rejects unknown keys up front, then type-checks each read.
+class TableReader {
+ public:
+  TableReader(const std::string& source, std::string name, const toml::table* table,
+              std::initializer_list<const char*> allowed)
+      : source_(source), name_(std::move(name)), table_(table) {
+    if (!table_) return;
+    std::string list;
+    for (const char* k : allowed) list += (list.empty() ? "" : ", ") + std::string(k);
+    for (auto&& [key, node] : *table_) {
+      bool known = false;
+      for (const char* k : allowed) known = known || key.str() == k;
+      if (!known)
+        fail(fmt::format("unknown key '{}.{}' (allowed in [{}]: {})", name_, key.str(), name_,
+                         list));
+    }
+  }
+
+  bool has(const char* key) const { return table_ && table_->contains(key); }
+
+  // Integers are accepted where floats are expected; non-finite values never are.
+  bool number(const char* key, double& out) const {
+    const toml::node* n = find(key);
+    if (!n) return false;
+    if (const auto* i = n->as_integer()) {
+      out = static_cast<double>(i->get());
+    } else if (const auto* f = n->as_floating_point()) {
+      out = f->get();
+      if (!std::isfinite(out)) fail(fmt::format("{} = {} must be a finite number", full(key), out));
+    } else {
+      fail(fmt::format("{} must be a number, got {}", full(key), type_name(*n)));
+    }
+    return true;
+  }
+
+  bool integer(const char* key, long long& out) const {
+    const toml::node* n = find(key);
+    if (!n) return false;
+    const auto* i = n->as_integer();
+    if (!i) fail(fmt::format("{} must be an integer, got {}", full(key), type_name(*n)));
+    out = i->get();
+    return true;
+  }
+
+  bool string(const char* key, std::string& out) const {
+    const toml::node* n = find(key);
+    if (!n) return false;
+    const auto* s = n->as_string();
+    if (!s) fail(fmt::format("{} must be a string, got {}", full(key), type_name(*n)));
+    out = s->get();
+    return true;
+  }
+
+  std::string full(const char* key) const { return name_ + "." + key; }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw SceneError(fmt::format("scene {}: {}", source_, what));
+  }
+
+  // "<key> = <value> is out of range: allowed <range>[: <why>]" unless ok.
+  template <class T>
+  void require(bool ok, const char* key, T value, const std::string& range,
+               const std::string& why = "") const {
+    if (ok) return;
+    fail(fmt::format("{} = {} is out of range: allowed {}{}", full(key), value, range,
+                     why.empty() ? "" : ": " + why));
+  }
+
+  // Reads and range-checks an int-sized integer in [lo, INT_MAX].
+  void count(const char* key, int& out, long long lo) const {
+    long long v = out;
+    if (!integer(key, v)) return;
+    require(v >= lo && v <= INT_MAX, key, v, fmt::format("[{}, {}]", lo, INT_MAX));
+    out = static_cast<int>(v);
+  }
+
+  void positive(const char* key, double& out) const {
+    if (number(key, out)) require(out > 0, key, out, "(0, inf)");
+  }
+  void non_negative(const char* key, double& out) const {
+    if (number(key, out)) require(out >= 0, key, out, "[0, inf)");
+  }
+
+ private:
+  const toml::node* find(const char* key) const { return table_ ? table_->get(key) : nullptr; }
+
+  const std::string& source_;
+  std::string name_;
+  const toml::table* table_;
+};
+
+// One choice among fixed words, e.g. on_failure = "stop" | "continue".
+void choose(const TableReader& r, const char* key, std::string& out,
+            std::initializer_list<const char*> words) {
+  if (!r.string(key, out)) return;
+  std::string list;
+  for (const char* w : words) {
+    if (out == w) return;
+    list += (list.empty() ? "" : " | ") + fmt::format("\"{}\"", w);
+  }
+  r.fail(fmt::format("{} = \"{}\" is not allowed: allowed {}", r.full(key), out, list));
+}
+
+const toml::table* sub_table(const toml::table& root, const std::string& source, const char* name) {
+  const toml::node* n = root.get(name);
+  if (!n) return nullptr;
+  if (!n->is_table())
+    throw SceneError(fmt::format("scene {}: '{}' must be a table [{}], got {}", source, name, name,
+                                 type_name(*n)));
+  return n->as_table();
+}
+
+void read_material(const TableReader& r, MaterialSpec& m) {
+  r.positive("K_N", m.k_n);
+  r.positive("K_T", m.k_t);
+  r.non_negative("K_R", m.k_r);
+  r.non_negative("mu", m.mu);
+  r.non_negative("mu_R", m.mu_r);
+  if (r.number("e_N", m.e_n)) r.require(m.e_n > 0 && m.e_n <= 1, "e_N", m.e_n, "(0, 1]");
+  r.non_negative("F0", m.f0);
+  if (r.number("D0", m.d0)) r.require(m.d0 >= 0, "D0", m.d0, "[0, inf)");
+  r.require(m.f0 == 0 || m.d0 > 0, "D0", m.d0, "(0, inf) when F0 > 0");
+}
+
+void read_grains(const TableReader& r, GrainsSpec& g) {
+  r.positive("d_max", g.d_max);
+  r.positive("mass_max", g.mass_max);
+  r.number("d_min", g.d_min);
+  r.require(g.d_min > 0 && g.d_min <= g.d_max, "d_min", g.d_min,
+            fmt::format("(0, d_max = {}]", g.d_max));
+}
+
+void read_sample(const TableReader& r, SampleSpec& s) {
+  choose(r, "type", s.type, {"random"});
+  long long n = s.n;
+  if (r.integer("N", n)) r.require(n >= 2 && n <= 100000000, "N", n, "[2, 100000000]");
+  s.n = static_cast<int>(n);
+  if (r.number("phi", s.phi)) {
+    std::string why = "random sequential insertion cannot reach more than 0.5";
+    if (s.phi > kHexagonalPacking) why += "; above 0.9069 no cell can hold the disks at all";
+    r.require(s.phi > 0 && s.phi <= 0.5, "phi", s.phi, "(0, 0.5]", why);
+  }
+  long long seed = 0;
+  if (r.integer("seed", seed)) {
+    r.require(seed >= 0, "seed", seed, fmt::format("[0, {}]", LLONG_MAX));
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+}
+
+// Exactly one pressure key; P_star and P_over_KN are converted to the absolute P here.
+void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g,
+                  ProgramSpec& p) {
+  choose(r, "type", p.type, {"compress"});
+  std::string given;
+  for (const char* k : {"P_star", "P_over_KN", "P"})
+    if (r.has(k)) given += (given.empty() ? "" : " and ") + r.full(k);
+  const char* choice = "exactly one of program.P_star (= a P / F0), program.P_over_KN (= P / K_N)"
+                       " or program.P (absolute), each in [0, inf)";
+  if (given.empty()) r.fail(fmt::format("no pressure given: give {}", choice));
+  if (given.find(" and ") != std::string::npos)
+    r.fail(fmt::format("{} are given: give {}", given, choice));
+  double v = 0;
+  if (r.number("P_star", v)) {
+    if (m.f0 == 0)
+      r.fail("program.P_star needs adhesion, allowed only when material.F0 > 0 (P* = a P / F0);"
+             " a cohesionless scene gives program.P_over_KN or program.P");
+    r.require(v >= 0, "P_star", v, "[0, inf)");
+    p.pressure = v * m.f0 / g.d_max;
+  } else if (r.number("P_over_KN", v)) {
+    r.require(v >= 0, "P_over_KN", v, "[0, inf)");
+    p.pressure = v * m.k_n;
+  } else if (r.number("P", v)) {
+    r.require(v >= 0, "P", v, "[0, inf)");
+    p.pressure = v;
+  }
+  r.positive("max_time", p.max_time);
+  std::string on_failure = p.stop_on_failure ? "stop" : "continue";
+  choose(r, "on_failure", on_failure, {"stop", "continue"});
+  p.stop_on_failure = on_failure == "stop";
+}
+
+void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g,
+                   NumericsSpec& n) {
+  // Checked even when not given: the default 0.05 is unstable for a very stiff K_T or K_R.
+  const bool given = r.number("dt_fraction", n.dt_fraction);
+  const double limit = stable_dt_fraction(m, g);
+  // Shown rounded down to 4 digits, so that the printed bound itself is accepted.
+  const double digit = std::pow(10.0, std::floor(std::log10(limit)) - 3);
+  r.require(n.dt_fraction > 0 && n.dt_fraction <= limit, "dt_fraction", n.dt_fraction,
+            fmt::format("(0, {:.4g}]", std::floor(limit / digit) * digit),
+            fmt::format("{}the stability estimate of the explicit scheme for this material and "
+                        "these grains (docs/SCENES.md)", given ? "" : "default value; "));
+  r.positive("skin", n.skin);
+  r.positive("inertia_number", n.inertia_number);
+  r.positive("cell_mass", n.cell_mass);
+  r.non_negative("cell_damping", n.cell_damping);
+  r.count("check_every", n.check_every, 1);
+}
+
+void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
+  r.positive("force", e.force);
+  r.positive("moment", e.moment);
+  r.positive("stress", e.stress);
+  r.positive("kinetic", e.kinetic);
+}
+
+void read_output(const TableReader& r, OutputSpec& o) {
+  if (r.string("file", o.file) && o.file.empty())
+    r.fail("output.file = \"\" is out of range: allowed a non-empty file name");
+  r.count("timeseries_every", o.timeseries_every, 1);
+  r.non_negative("progress_seconds", o.progress_seconds);
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& toml_text, const std::string& source_name) {
+  toml::table root;
+  try {
+    root = toml::parse(toml_text, source_name);
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source().begin;
+    throw SceneError(fmt::format("scene {}: TOML syntax error at line {}, column {}: {}",
+                                 source_name, at.line, at.column, e.description()));
+  }
+  static constexpr const char* kTables[] = {"material", "grains", "sample", "program",
+                                            "numerics", "equilibrium", "output"};
+  for (auto&& [key, node] : root) {
+    bool known = false;
+    for (const char* t : kTables) known = known || key.str() == t;
+    if (!known)
+      throw SceneError(fmt::format(
+          "scene {}: unknown {} '{}' (allowed tables: [material] [grains] [sample] [program] "
+          "[numerics] [equilibrium] [output])",
+          source_name, node.is_table() ? "table" : "key", key.str()));
+  }
+
+  Scene s;
+  s.text = toml_text;
+  s.source = source_name;
+  const std::string& src = s.source;
+  auto reader = [&](const char* name, std::initializer_list<const char*> keys) {
+    return TableReader(src, name, sub_table(root, src, name), keys);
+  };
+  // Fixed order whatever the file's: later tables depend on the material and grains.
+  read_material(reader("material", {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "F0", "D0"}),
+                s.material);
+  read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
+  s.material.k_t = tangential_stiffness(s.material);
+  s.material.k_r = rolling_stiffness(s.material, s.grains);
+  read_sample(reader("sample", {"type", "N", "phi", "seed"}), s.sample);
+  const TableReader program = reader(
+      "program", {"type", "P_star", "P_over_KN", "P", "max_time", "on_failure"});
+  read_program(program, s.material, s.grains, s.program);
+  if (s.material.f0 == 0 && s.program.pressure == 0)
+    program.fail("a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
+                 "time scale T0 = sqrt(m / P)");
+  read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass",
+                                    "cell_damping", "check_every"}),
+                s.material, s.grains, s.numerics);
+  read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
+                   s.equilibrium);
+  read_output(reader("output", {"file", "timeseries_every", "progress_seconds"}), s.output);
+  return s;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(fmt::format("cannot read scene file '{}'", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw SceneError(fmt::format("cannot read scene file '{}'", path));
+  return parse_scene(text.str(), path);
+}
+
+ContactParams Scene::contact_params() const {
+  ContactParams p;
+  p.k_n = material.k_n;
+  p.k_t = tangential_stiffness(material);
+  p.k_r = rolling_stiffness(material, grains);
+  p.mu = material.mu;
+  p.mu_r = material.mu_r;
+  p.f0 = material.f0;
+  p.d0 = material.d0;
+  p.zeta = damping_ratio(material.e_n);
+  return p;
+}
+
+double Scene::m_min() const {
+  const double ratio = grains.d_min / grains.d_max;
+  return grains.mass_max * ratio * ratio;
+}
+
+double Scene::time_step() const { return numerics.dt_fraction * std::sqrt(m_min() / material.k_n); }
+
+double Scene::inertial_time() const {
+  if (material.f0 > 0) return std::sqrt(grains.d_max * grains.mass_max / material.f0);
+  if (program.pressure > 0) return std::sqrt(grains.mass_max / program.pressure);
+  throw SceneError(fmt::format(
+      "scene {}: a cohesionless scene (material.F0 = 0) needs a pressure P > 0 for T0", source));
+}
+
+double Scene::force_scale() const {
+  return std::max(material.f0, program.pressure * grains.d_max);
+}
+
+// Modes of one contact between two of the lightest disks (m, I = m d_min^2 / 8, R = d_min / 2):
+// normal (damped), tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling.
+// dt_c = 2 (sqrt(1 + zeta^2) - zeta) / omega; divided by sqrt(3) for up to ~6 contacts per disk.
+double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains) {
+  const double ratio = grains.d_min / grains.d_max;
+  const double m = grains.mass_max * ratio * ratio;
+  const double inertia = m * grains.d_min * grains.d_min / 8.0;
+  const double radius = grains.d_min / 2.0;
+  auto critical = [](double omega, double zeta) {
+    return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega;
+  };
+  double dt = critical(std::sqrt(2.0 * material.k_n / m), damping_ratio(material.e_n));
+  const double inv_m_t = 2.0 / m + 2.0 * radius * radius / inertia;
+  dt = std::min(dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t), 0.0));
+  const double k_r = rolling_stiffness(material, grains);
+  if (material.mu_r > 0 && k_r > 0)
+    dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), 0.0));
+  return dt / std::sqrt(3.0) / std::sqrt(m / material.k_n);
+}
+
+}  // namespace cohdem

@@ -1,0 +1,388 @@
+// Run file: bitwise round trip, refusal to overwrite, clear errors on bad input, and survival of
+// a SIGKILL at a random moment of an append.
+#include "host/run_file.hpp"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <random>
+#include <thread>
+
+namespace cohdem {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A state whose every value derives from `seed`, with awkward doubles (-0, subnormal, NaN with
+// a payload, infinities) among them so that any conversion would show.
+StateRecord make_record(int seed, int n_particles, int n_contacts) {
+  std::mt19937_64 rng(1000 + seed);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  StateRecord r;
+  ParticleSnapshot& p = r.state.particles;
+  p.resize(n_particles);
+  for (auto* a : {&p.sx, &p.sy, &p.vx, &p.vy, &p.theta, &p.omega, &p.diameter, &p.mass, &p.inertia,
+                  &p.fx, &p.fy, &p.torque})
+    for (double& x : *a) x = u(rng);
+  if (n_particles >= 4) {
+    p.fx[0] = -0.0;
+    p.fx[1] = std::numeric_limits<double>::denorm_min();
+    p.fx[2] = std::numeric_limits<double>::infinity();
+    std::uint64_t bits = 0x7ff8000000abcdefULL;  // quiet NaN with a payload
+    std::memcpy(&p.fx[3], &bits, sizeof bits);
+  }
+  ContactSnapshot& c = r.state.contacts;
+  std::uniform_int_distribution<int> index(0, std::max(0, n_particles - 1)), state(1, 3);
+  for (int k = 0; k < n_contacts; ++k) {
+    c.i.push_back(index(rng));
+    c.j.push_back(index(rng));
+    c.state.push_back((unsigned char)state(rng));
+    c.normal_force.push_back(u(rng));
+    c.tangential_force.push_back(u(rng));
+    c.rolling_moment.push_back(u(rng));
+  }
+  r.state.cell.length[0] = 40 + u(rng);
+  r.state.cell.length[1] = 40 + u(rng);
+  r.state.cell.rate[0] = u(rng);
+  r.state.cell.rate[1] = u(rng);
+  r.state.time = 1e3 * seed + u(rng);
+  r.state.step = 123456789012LL + seed;
+  r.state.pressure = 0.01 * std::pow(10.0, seed / 8.0);
+  for (auto& row : r.state.stress)
+    for (double& x : row) x = u(rng);
+  r.label = "P*=" + std::to_string(r.state.pressure) + " (state " + std::to_string(seed) + ")";
+  r.criteria = {seed % 2 == 0, seed % 3 == 0, true, seed % 5 != 0};
+  r.equilibrated = r.criteria.all();
+  r.wall_seconds = 1.5 * seed + 0.25;
+  return r;
+}
+
+// Rows that go with state `seed`: 0, 1 or 2 of them.
+std::vector<TimeSeriesRow> make_rows(int seed) {
+  std::vector<TimeSeriesRow> rows;
+  for (int k = 0; k < seed % 3; ++k) {
+    const double b = 100.0 * seed + k;
+    rows.push_back({b, b + 0.1, b + 0.2, b + 0.3, b + 0.4, b + 0.5, b + 0.6, b + 0.7, b + 0.8});
+  }
+  return rows;
+}
+
+template <class T>
+void expect_bitwise(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  EXPECT_TRUE(a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0) << what;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_same(const StateRecord& a, const StateRecord& b) {
+  const ParticleSnapshot &p = a.state.particles, &q = b.state.particles;
+  expect_bitwise(p.sx, q.sx, "sx");
+  expect_bitwise(p.sy, q.sy, "sy");
+  expect_bitwise(p.vx, q.vx, "vx");
+  expect_bitwise(p.vy, q.vy, "vy");
+  expect_bitwise(p.theta, q.theta, "theta");
+  expect_bitwise(p.omega, q.omega, "omega");
+  expect_bitwise(p.diameter, q.diameter, "diameter");
+  expect_bitwise(p.mass, q.mass, "mass");
+  expect_bitwise(p.inertia, q.inertia, "inertia");
+  expect_bitwise(p.fx, q.fx, "fx");
+  expect_bitwise(p.fy, q.fy, "fy");
+  expect_bitwise(p.torque, q.torque, "torque");
+  const ContactSnapshot &c = a.state.contacts, &d = b.state.contacts;
+  expect_bitwise(c.i, d.i, "i");
+  expect_bitwise(c.j, d.j, "j");
+  expect_bitwise(c.state, d.state, "state");
+  expect_bitwise(c.normal_force, d.normal_force, "normal_force");
+  expect_bitwise(c.tangential_force, d.tangential_force, "tangential_force");
+  expect_bitwise(c.rolling_moment, d.rolling_moment, "rolling_moment");
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_TRUE(same_bits(a.state.cell.length[k], b.state.cell.length[k]));
+    EXPECT_TRUE(same_bits(a.state.cell.rate[k], b.state.cell.rate[k]));
+    for (int l = 0; l < 2; ++l) EXPECT_TRUE(same_bits(a.state.stress[k][l], b.state.stress[k][l]));
+  }
+  EXPECT_TRUE(same_bits(a.state.time, b.state.time));
+  EXPECT_EQ(a.state.step, b.state.step);
+  EXPECT_TRUE(same_bits(a.state.pressure, b.state.pressure));
+  EXPECT_EQ(a.label, b.label);
+  EXPECT_EQ(a.equilibrated, b.equilibrated);
+  EXPECT_EQ(a.criteria.force, b.criteria.force);
+  EXPECT_EQ(a.criteria.moment, b.criteria.moment);
+  EXPECT_EQ(a.criteria.stress, b.criteria.stress);
+  EXPECT_EQ(a.criteria.kinetic, b.criteria.kinetic);
+  EXPECT_TRUE(same_bits(a.wall_seconds, b.wall_seconds));
+}
+
+void expect_rows(const std::vector<TimeSeriesRow>& got, const std::vector<TimeSeriesRow>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  EXPECT_TRUE(got.empty() || std::memcmp(got.data(), want.data(), got.size() * sizeof(TimeSeriesRow)) == 0);
+}
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+}
+
+// Expects `call` to throw std::runtime_error whose message contains the path and `words`.
+template <class F>
+void expect_error(F call, const std::string& path, const std::string& words) {
+  try {
+    call();
+    ADD_FAILURE() << "no exception for " << path;
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path), std::string::npos) << msg;
+    EXPECT_NE(msg.find(words), std::string::npos) << msg;
+  }
+}
+
+class RunFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string templ = (fs::temp_directory_path() / "cohdem_run_file_XXXXXX").string();
+    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
+    dir_ = templ;
+  }
+  void TearDown() override {
+    // Every HDF5 file and object opened by the run file was closed again.
+    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
+    fs::remove_all(dir_);
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+const std::string kScene = "# scene\n[material]\nmu = 0.5\n[program]\nlabel = \"P* \xE2\x89\xA5 0.01\"\n";
+
+TEST_F(RunFileTest, ThreeStatesRoundTripBitwise) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  EXPECT_EQ(RunFile::state_count(file), 0);
+  EXPECT_TRUE(RunFile::read_timeseries(file).empty());
+  std::vector<TimeSeriesRow> all_rows;
+  for (int k = 0; k < 3; ++k) {
+    RunFile::append(file, make_record(k + 1, 50 + k, 80 + 3 * k), make_rows(k + 1));
+    const auto rows = make_rows(k + 1);
+    all_rows.insert(all_rows.end(), rows.begin(), rows.end());
+  }
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+  ASSERT_EQ(RunFile::state_count(file), 3);
+  for (int k = 0; k < 3; ++k) {
+    SCOPED_TRACE(k);
+    expect_same(RunFile::read_state(file, k), make_record(k + 1, 50 + k, 80 + 3 * k));
+  }
+  ASSERT_EQ(all_rows.size(), 3u);  // 1 + 2 + 0 rows: an empty batch is fine too
+  expect_rows(RunFile::read_timeseries(file), all_rows);
+  EXPECT_EQ(RunFile::scene_text(file), kScene);
+}
+
+TEST_F(RunFileTest, ZeroContactsAndEmptyScene) {
+  const std::string file = path("empty.h5");
+  RunFile::create(file, "");
+  const StateRecord none = make_record(7, 10, 0), nothing = make_record(8, 0, 0);
+  RunFile::append(file, none, {});
+  RunFile::append(file, nothing, make_rows(8));
+  ASSERT_EQ(RunFile::state_count(file), 2);
+  const StateRecord back = RunFile::read_state(file, 0);
+  EXPECT_EQ(back.state.contacts.size(), 0);
+  EXPECT_EQ(back.state.particles.size(), 10);
+  expect_same(back, none);
+  expect_same(RunFile::read_state(file, 1), nothing);
+  expect_rows(RunFile::read_timeseries(file), make_rows(8));
+  EXPECT_EQ(RunFile::scene_text(file), "");
+}
+
+TEST_F(RunFileTest, CreateRefusesAnExistingPath) {
+  const std::string other = path("notes.txt");
+  write_bytes(other, "precious\n");
+  expect_error([&] { RunFile::create(other, kScene); }, other, "already exists");
+  EXPECT_EQ(bytes_of(other), "precious\n");
+
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  RunFile::append(file, make_record(1, 5, 3), make_rows(1));
+  const std::string before = bytes_of(file);
+  expect_error([&] { RunFile::create(file, "other scene"); }, file, "already exists");
+  EXPECT_EQ(bytes_of(file), before);
+  EXPECT_EQ(RunFile::state_count(file), 1);
+
+  expect_error([&] { RunFile::create(path("no/such/dir/run.h5"), kScene); }, path("no/such/dir/run.h5"),
+               "cannot be written");
+}
+
+TEST_F(RunFileTest, BadIndexNamesTheValidRange) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  try {
+    RunFile::read_state(file, 0);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::out_of_range& e) {
+    EXPECT_NE(std::string(e.what()).find("no state"), std::string::npos) << e.what();
+  }
+  RunFile::append(file, make_record(1, 5, 3), {});
+  RunFile::append(file, make_record(2, 5, 3), {});
+  for (int bad : {-1, 2, 99}) {
+    try {
+      RunFile::read_state(file, bad);
+      ADD_FAILURE() << "no exception for index " << bad;
+    } catch (const std::out_of_range& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("0 to 1"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(std::to_string(bad)), std::string::npos) << msg;
+    }
+  }
+}
+
+TEST_F(RunFileTest, MissingNonHdf5AndForeignFilesAreReportedClearly) {
+  const std::string missing = path("missing.h5");
+  expect_error([&] { RunFile::state_count(missing); }, missing, "no such file");
+  expect_error([&] { RunFile::append(missing, make_record(1, 4, 1), {}); }, missing, "no such file");
+
+  const std::string junk = path("junk.h5");
+  std::mt19937 rng(3);
+  std::string bytes(4096, '\0');
+  for (char& b : bytes) b = char(rng());
+  write_bytes(junk, bytes);
+  expect_error([&] { RunFile::state_count(junk); }, junk, "not a cohdem run file");
+  expect_error([&] { RunFile::read_timeseries(junk); }, junk, "not a cohdem run file");
+  expect_error([&] { RunFile::append(junk, make_record(1, 4, 1), {}); }, junk, "not a cohdem run file");
+  EXPECT_EQ(bytes_of(junk), bytes);  // a failed append leaves the file alone
+  EXPECT_FALSE(fs::exists(junk + ".tmp"));
+
+  // A valid HDF5 file that is not ours.
+  const std::string foreign = path("foreign.h5");
+  const hid_t f = H5Fcreate(foreign.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  H5Fclose(f);
+  expect_error([&] { RunFile::scene_text(foreign); }, foreign, "not a cohdem run file");
+}
+
+TEST_F(RunFileTest, TruncatedFileIsReportedClearly) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  for (int k = 0; k < 2; ++k) RunFile::append(file, make_record(k, 300, 200), make_rows(k));
+  const std::string bytes = bytes_of(file);
+  for (double fraction : {0.5, 0.9, 0.999}) {
+    SCOPED_TRACE(fraction);
+    const std::string cut = path("cut.h5");
+    write_bytes(cut, bytes.substr(0, std::size_t(fraction * double(bytes.size()))));
+    expect_error([&] { RunFile::state_count(cut); }, cut, "truncated or corrupt HDF5 file");
+    expect_error([&] { RunFile::read_state(cut, 0); }, cut, "truncated or corrupt HDF5 file");
+    expect_error([&] { RunFile::append(cut, make_record(5, 4, 1), {}); }, cut, "truncated or corrupt");
+  }
+  // Cut inside the superblock: no longer recognisable as HDF5 at all.
+  const std::string stub = path("stub.h5");
+  write_bytes(stub, bytes.substr(0, 4));
+  EXPECT_THROW(RunFile::state_count(stub), std::runtime_error);
+}
+
+TEST_F(RunFileTest, InconsistentRecordIsRefusedAndFileUnchanged) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  StateRecord bad = make_record(1, 10, 4);
+  bad.state.particles.torque.pop_back();
+  EXPECT_THROW(RunFile::append(file, bad, {}), std::invalid_argument);
+  bad = make_record(1, 10, 4);
+  bad.state.contacts.state.push_back(1);
+  EXPECT_THROW(RunFile::append(file, bad, {}), std::invalid_argument);
+  EXPECT_EQ(RunFile::state_count(file), 0);
+}
+
+TEST_F(RunFileTest, StaleTmpFromAnInterruptedAppendIsReplaced) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  write_bytes(file + ".tmp", "half of an old append");
+  RunFile::append(file, make_record(1, 20, 10), make_rows(1));
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+  ASSERT_EQ(RunFile::state_count(file), 1);
+  expect_same(RunFile::read_state(file, 0), make_record(1, 20, 10));
+}
+
+// A child appends large states forever, reporting each completed append through a pipe; the
+// parent kills it with SIGKILL after a random delay. Every state reported (and possibly the one
+// in flight, if its rename happened) must be in the file and intact. Rounds go on until several
+// kills have hit an append in progress (a .tmp was left behind).
+TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
+  constexpr int kParticles = 3000, kContacts = 4000;
+  const std::string kStale = "stale remains of a killed append";
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> delay_ms(2, 40);
+  int committed = 0, mid_append = 0, rounds = 0;
+  for (; rounds < 40 && (rounds < 8 || mid_append < 4); ++rounds) {
+    int fds[2];
+    ASSERT_EQ(::pipe(fds), 0);
+    const int first = committed;
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      ::close(fds[0]);
+      for (int k = first;; ++k) {
+        try {
+          RunFile::append(file, make_record(k, kParticles, kContacts), make_rows(k));
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "child: %s\n", e.what());
+          ::_exit(3);
+        }
+        const int done = k + 1;
+        if (::write(fds[1], &done, sizeof done) != sizeof done) ::_exit(4);
+      }
+    }
+    ::close(fds[1]);
+    std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms(rng)));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+        << "the child ended by itself, exit status " << WEXITSTATUS(status);
+    int done = 0;
+    while (::read(fds[0], &done, sizeof done) == sizeof done) committed = done;
+    ::close(fds[0]);
+    // A .tmp other than the marker left by the previous round: this kill hit an append. The
+    // marker stays as a stale .tmp that the next append must overwrite.
+    if (fs::exists(file + ".tmp") && bytes_of(file + ".tmp") != kStale) ++mid_append;
+    if (fs::exists(file + ".tmp")) write_bytes(file + ".tmp", kStale);
+
+    const int n = RunFile::state_count(file);
+    ASSERT_GE(n, committed);
+    ASSERT_LE(n, committed + 1);  // the one in flight, if killed between rename and report
+    committed = n;
+    for (int k = first; k < n; ++k) {
+      SCOPED_TRACE(k);
+      expect_same(RunFile::read_state(file, k), make_record(k, kParticles, kContacts));
+    }
+    if (first > 0) expect_same(RunFile::read_state(file, 0), make_record(0, kParticles, kContacts));
+    std::vector<TimeSeriesRow> rows;
+    for (int k = 0; k < n; ++k) {
+      const auto more = make_rows(k);
+      rows.insert(rows.end(), more.begin(), more.end());
+    }
+    expect_rows(RunFile::read_timeseries(file), rows);
+    if (HasFatalFailure()) return;
+  }
+  std::printf("[          ] %d rounds, %d states, %d kills during an append\n", rounds, committed,
+              mid_append);
+  EXPECT_GE(mid_append, 4);
+  EXPECT_GT(committed, 0);
+}
+
+}  // namespace
+}  // namespace cohdem

@@ -1,0 +1,267 @@
+// Scene parsing: the shipped scenes, the defaults, the derived quantities, and one case per
+// rejected input, each checking that the message names the key and the allowed range.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "host/scene.hpp"
+
+namespace cohdem {
+namespace {
+
+const std::string kProgram = "[program]\nP_star = 0.01\n";  // the one required table
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The SceneError message for text, or "" (and a failure) when it parses.
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "bad.toml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return "";
+}
+
+TEST(Scene, ShippedDefaultScene) {
+  const std::string path = std::string(COHDEM_SOURCE_DIR) + "/scenes/default.toml";
+  const Scene s = load_scene(path);
+  EXPECT_EQ(s.source, path);
+  EXPECT_EQ(s.text, read_text(path));
+  EXPECT_EQ(s.sample.n, 1400);
+  EXPECT_EQ(s.sample.phi, 0.36);
+  EXPECT_EQ(s.sample.seed, 1u);
+  EXPECT_EQ(s.material.mu_r, 0.005);
+  EXPECT_EQ(s.material.k_t, 1e5);                  // default K_N
+  EXPECT_DOUBLE_EQ(s.material.k_r, 10.0);           // default 1e-4 K_N a^2
+  EXPECT_DOUBLE_EQ(s.program.pressure, 0.01);       // P = P* F0 / a
+  EXPECT_TRUE(s.program.stop_on_failure);
+  EXPECT_EQ(s.output.file, "out/default.h5");
+  EXPECT_DOUBLE_EQ(s.inertial_time(), 1.0);
+  EXPECT_DOUBLE_EQ(s.force_scale(), 1.0);
+}
+
+TEST(Scene, ShippedCohesionlessScene) {
+  const Scene s = load_scene(std::string(COHDEM_SOURCE_DIR) + "/scenes/cohesionless_small.toml");
+  EXPECT_EQ(s.material.f0, 0.0);
+  EXPECT_EQ(s.sample.n, 200);
+  EXPECT_DOUBLE_EQ(s.program.pressure, 10.0);  // 1e-4 K_N
+  EXPECT_DOUBLE_EQ(s.inertial_time(), std::sqrt(1.0 / 10.0));
+  EXPECT_DOUBLE_EQ(s.force_scale(), 10.0);     // P a > F0 = 0
+  EXPECT_EQ(s.output.file, "out/cohesionless_small.h5");
+}
+
+TEST(Scene, DefaultsApplied) {
+  const Scene s = parse_scene(kProgram, "min.toml");
+  const Scene d;  // the header's defaults
+  EXPECT_EQ(s.source, "min.toml");
+  EXPECT_EQ(s.text, kProgram);
+  EXPECT_EQ(s.material.k_n, 1e5);
+  EXPECT_EQ(s.material.k_t, 1e5);
+  EXPECT_DOUBLE_EQ(s.material.k_r, 10.0);
+  EXPECT_EQ(s.material.mu, d.material.mu);
+  EXPECT_EQ(s.material.e_n, d.material.e_n);
+  EXPECT_EQ(s.grains.d_min, d.grains.d_min);
+  EXPECT_EQ(s.sample.n, d.sample.n);
+  EXPECT_EQ(s.numerics.dt_fraction, d.numerics.dt_fraction);
+  EXPECT_EQ(s.numerics.check_every, d.numerics.check_every);
+  EXPECT_EQ(s.equilibrium.kinetic, d.equilibrium.kinetic);
+  EXPECT_EQ(s.output.file, d.output.file);
+  EXPECT_EQ(s.program.max_time, d.program.max_time);
+}
+
+TEST(Scene, StiffnessDefaultsFollowKNAndDmax) {
+  const Scene s = parse_scene("[material]\nK_N = 2e5\n[grains]\nd_max = 2\nd_min = 1\n" + kProgram,
+                              "t.toml");
+  EXPECT_EQ(s.material.k_t, 2e5);
+  EXPECT_DOUBLE_EQ(s.material.k_r, 1e-4 * 2e5 * 4.0);
+  const Scene given = parse_scene("[material]\nK_T = 3e4\nK_R = 0\n" + kProgram, "t.toml");
+  EXPECT_EQ(given.material.k_t, 3e4);
+  EXPECT_EQ(given.material.k_r, 0.0);
+}
+
+TEST(Scene, IntegersAcceptedForFloats) {
+  const Scene s = parse_scene("[material]\nK_N = 100000\nmu = 1\n" + kProgram, "t.toml");
+  EXPECT_EQ(s.material.k_n, 1e5);
+  EXPECT_EQ(s.material.mu, 1.0);
+}
+
+TEST(Scene, DerivedQuantities) {
+  const Scene s = parse_scene(kProgram, "t.toml");
+  const ContactParams p = s.contact_params();
+  EXPECT_NEAR(p.zeta, 0.8008, 1e-4);
+  EXPECT_EQ(p.k_n, 1e5);
+  EXPECT_EQ(p.k_t, 1e5);
+  EXPECT_DOUBLE_EQ(p.k_r, 10.0);
+  EXPECT_EQ(p.mu, 0.5);
+  EXPECT_EQ(p.f0, 1.0);
+  EXPECT_EQ(p.d0, 1e-3);
+  EXPECT_DOUBLE_EQ(s.m_min(), 0.25);
+  EXPECT_DOUBLE_EQ(s.time_step(), 0.05 * std::sqrt(0.25 / 1e5));
+  EXPECT_DOUBLE_EQ(s.inertial_time(), 1.0);
+  const Scene elastic = parse_scene("[material]\ne_N = 1\n" + kProgram, "t.toml");
+  EXPECT_EQ(elastic.contact_params().zeta, 0.0);
+}
+
+TEST(Scene, DimensionalUnits) {
+  // a = 2, m = 3, F0 = 4: T0 = sqrt(a m / F0), P = P* F0 / a, F1 = max(F0, P a).
+  const Scene s = parse_scene(
+      "[material]\nF0 = 4\n[grains]\nd_max = 2\nd_min = 1\nmass_max = 3\n"
+      "[program]\nP_star = 13.33\n",
+      "t.toml");
+  EXPECT_DOUBLE_EQ(s.program.pressure, 13.33 * 4 / 2);
+  EXPECT_DOUBLE_EQ(s.inertial_time(), std::sqrt(2.0 * 3.0 / 4.0));
+  EXPECT_DOUBLE_EQ(s.force_scale(), 13.33 * 4);
+  EXPECT_DOUBLE_EQ(s.m_min(), 0.75);
+  const Scene abs = parse_scene("[program]\nP = 2.5\n", "t.toml");
+  EXPECT_DOUBLE_EQ(abs.program.pressure, 2.5);
+  const Scene kn = parse_scene("[material]\nK_N = 1e6\n[program]\nP_over_KN = 1e-5\n", "t.toml");
+  EXPECT_DOUBLE_EQ(kn.program.pressure, 10.0);
+}
+
+TEST(Scene, StableDtFraction) {
+  MaterialSpec m;
+  GrainsSpec g;
+  // zeta(e_N = 0.015): the damped normal mode is the limit here
+  const double ln_e = std::log(0.015);
+  const double pi = 3.14159265358979323846;
+  const double zeta = -ln_e / std::sqrt(pi * pi + ln_e * ln_e);
+  EXPECT_NEAR(parse_scene(kProgram, "t.toml").contact_params().zeta, zeta, 1e-14);
+  const double normal = 2 * (std::sqrt(1 + zeta * zeta) - zeta) / std::sqrt(2.0) / std::sqrt(3.0);
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), normal);
+  m.e_n = 1;  // undamped: the tangential-rotational mode (1/m_eff = 6/m) is then the limit
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 / std::sqrt(6.0) / std::sqrt(3.0));
+  m.mu_r = 0.1;  // stiff rolling: omega_r = sqrt(2 K_R / I), I = m_min d_min^2 / 8
+  m.k_r = 1e2 * m.k_n;
+  const double i_min = 0.25 * 0.25 / 8;
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g),
+                   2 / std::sqrt(2 * m.k_r / i_min) / std::sqrt(3.0) / std::sqrt(0.25 / m.k_n));
+}
+
+TEST(Scene, MissingFile) {
+  try {
+    load_scene("/nonexistent/scene.toml");
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read scene file '/nonexistent/scene.toml'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+// One rejected input: its TOML and the substrings its message must contain.
+struct BadInput {
+  const char* name;
+  std::string toml;
+  std::vector<std::string> expect;
+};
+
+std::ostream& operator<<(std::ostream& os, const BadInput& b) { return os << b.name; }
+
+class SceneRejects : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(SceneRejects, NamesKeyAndRange) {
+  const std::string message = error_of(GetParam().toml);
+  EXPECT_EQ(message.rfind("scene bad.toml: ", 0), 0u) << message;
+  for (const std::string& part : GetParam().expect)
+    EXPECT_NE(message.find(part), std::string::npos) << "missing '" << part << "' in: " << message;
+}
+
+const std::string P = kProgram;
+INSTANTIATE_TEST_SUITE_P(
+    Scene, SceneRejects,
+    ::testing::Values(
+        BadInput{"SyntaxError", "[material]\nK_N = = 3\n" + P, {"syntax error", "line 2"}},
+        BadInput{"UnknownKey", "[material]\nfoo = 1\n" + P, {"unknown key 'material.foo'", "K_N"}},
+        BadInput{"UnknownSubTable", "[material.foo]\n" + P, {"unknown key 'material.foo'"}},
+        BadInput{"UnknownTable", "[materials]\nK_N = 1\n" + P, {"unknown table 'materials'"}},
+        BadInput{"UnknownRootKey", "N = 3\n" + P, {"unknown key 'N'"}},
+        BadInput{"TableNotTable", "material = 3\n" + P, {"'material' must be a table"}},
+        BadInput{"StringForNumber", "[material]\nK_N = \"big\"\n" + P,
+                 {"material.K_N must be a number", "string"}},
+        BadInput{"BoolForNumber", "[material]\nmu = true\n" + P, {"material.mu must be a number"}},
+        BadInput{"FloatForInteger", "[sample]\nN = 1400.0\n" + P,
+                 {"sample.N must be an integer", "floating-point"}},
+        BadInput{"NotFinite", "[material]\nmu = inf\n" + P, {"material.mu = inf", "finite"}},
+        BadInput{"NegativeKN", "[material]\nK_N = -1\n" + P,
+                 {"material.K_N = -1 is out of range", "(0, inf)"}},
+        BadInput{"ZeroKT", "[material]\nK_T = 0\n" + P, {"material.K_T = 0", "(0, inf)"}},
+        BadInput{"NegativeKR", "[material]\nK_R = -1\n" + P, {"material.K_R = -1", "[0, inf)"}},
+        BadInput{"NegativeMu", "[material]\nmu = -0.1\n" + P, {"material.mu = -0.1", "[0, inf)"}},
+        BadInput{"NegativeMuR", "[material]\nmu_R = -1\n" + P, {"material.mu_R = -1", "[0, inf)"}},
+        BadInput{"ENZero", "[material]\ne_N = 0\n" + P, {"material.e_N = 0", "(0, 1]"}},
+        BadInput{"ENAboveOne", "[material]\ne_N = 1.5\n" + P,
+                 {"material.e_N = 1.5 is out of range: allowed (0, 1]"}},
+        BadInput{"NegativeF0", "[material]\nF0 = -1\n" + P, {"material.F0 = -1", "[0, inf)"}},
+        BadInput{"ZeroD0WithAdhesion", "[material]\nD0 = 0\n" + P,
+                 {"material.D0 = 0", "(0, inf) when F0 > 0"}},
+        BadInput{"ZeroDmax", "[grains]\nd_max = 0\n" + P, {"grains.d_max = 0", "(0, inf)"}},
+        BadInput{"DminAboveDmax", "[grains]\nd_min = 1.5\n" + P,
+                 {"grains.d_min = 1.5", "(0, d_max = 1]"}},
+        BadInput{"ZeroDmin", "[grains]\nd_min = 0\n" + P, {"grains.d_min = 0", "(0, d_max"}},
+        BadInput{"ZeroMass", "[grains]\nmass_max = 0\n" + P, {"grains.mass_max = 0", "(0, inf)"}},
+        BadInput{"NTooSmall", "[sample]\nN = 1\n" + P, {"sample.N = 1", "[2, 100000000]"}},
+        BadInput{"NTooLarge", "[sample]\nN = 200000000\n" + P, {"sample.N = 200000000", "[2,"}},
+        BadInput{"SampleType", "[sample]\ntype = \"grid\"\n" + P,
+                 {"sample.type = \"grid\"", "\"random\""}},
+        BadInput{"PhiTooLarge", "[sample]\nphi = 0.6\n" + P,
+                 {"sample.phi = 0.6", "(0, 0.5]", "random sequential insertion"}},
+        BadInput{"PhiAboveHexagonal", "[sample]\nphi = 0.95\n" + P,
+                 {"sample.phi = 0.95", "(0, 0.5]", "0.9069"}},
+        BadInput{"PhiZero", "[sample]\nphi = 0\n" + P, {"sample.phi = 0", "(0, 0.5]"}},
+        BadInput{"NegativeSeed", "[sample]\nseed = -1\n" + P, {"sample.seed = -1", "[0,"}},
+        BadInput{"NoProgram", "", {"no pressure given", "program.P_star", "program.P_over_KN"}},
+        BadInput{"NoPressure", "[program]\nmax_time = 10\n", {"no pressure given", "program.P "}},
+        BadInput{"TwoPressures", "[program]\nP_star = 0.01\nP = 3\n",
+                 {"program.P_star and program.P are given", "exactly one"}},
+        BadInput{"PStarWithoutAdhesion", "[material]\nF0 = 0\n" + P,
+                 {"program.P_star", "material.F0 > 0", "P_over_KN"}},
+        BadInput{"NegativePressure", "[program]\nP_over_KN = -1e-5\n",
+                 {"program.P_over_KN = -1e-05", "[0, inf)"}},
+        BadInput{"CohesionlessZeroPressure", "[material]\nF0 = 0\n[program]\nP = 0\n",
+                 {"cohesionless", "P > 0"}},
+        BadInput{"ZeroMaxTime", P + "max_time = 0\n", {"program.max_time = 0", "(0, inf)"}},
+        BadInput{"OnFailure", P + "on_failure = \"retry\"\n",
+                 {"program.on_failure = \"retry\"", "\"stop\" | \"continue\""}},
+        BadInput{"ProgramType", P + "type = \"shear\"\n", {"program.type", "\"compress\""}},
+        BadInput{"DtBeyondStability", "[numerics]\ndt_fraction = 0.5\n" + P,
+                 {"numerics.dt_fraction = 0.5", "(0, 0.392", "stability estimate"}},
+        BadInput{"DtZero", "[numerics]\ndt_fraction = 0\n" + P, {"numerics.dt_fraction = 0"}},
+        BadInput{"DefaultDtUnstable", "[material]\nmu_R = 0.1\nK_R = 1e7\n" + P,
+                 {"numerics.dt_fraction = 0.05", "default value", "stability estimate"}},
+        BadInput{"ZeroSkin", "[numerics]\nskin = 0\n" + P, {"numerics.skin = 0", "(0, inf)"}},
+        BadInput{"ZeroInertiaNumber", "[numerics]\ninertia_number = 0\n" + P,
+                 {"numerics.inertia_number = 0", "(0, inf)"}},
+        BadInput{"ZeroCellMass", "[numerics]\ncell_mass = 0\n" + P,
+                 {"numerics.cell_mass = 0", "(0, inf)"}},
+        BadInput{"NegativeCellDamping", "[numerics]\ncell_damping = -1\n" + P,
+                 {"numerics.cell_damping = -1", "[0, inf)"}},
+        BadInput{"ZeroCheckEvery", "[numerics]\ncheck_every = 0\n" + P,
+                 {"numerics.check_every = 0", "[1, 2147483647]"}},
+        BadInput{"ZeroForceTolerance", "[equilibrium]\nforce = 0\n" + P,
+                 {"equilibrium.force = 0", "(0, inf)"}},
+        BadInput{"ZeroMomentTolerance", "[equilibrium]\nmoment = 0\n" + P,
+                 {"equilibrium.moment = 0", "(0, inf)"}},
+        BadInput{"NegativeStressTolerance", "[equilibrium]\nstress = -1e-5\n" + P,
+                 {"equilibrium.stress = -1e-05", "(0, inf)"}},
+        BadInput{"ZeroKineticTolerance", "[equilibrium]\nkinetic = 0\n" + P,
+                 {"equilibrium.kinetic = 0", "(0, inf)"}},
+        BadInput{"EmptyOutputFile", "[output]\nfile = \"\"\n" + P, {"output.file", "non-empty"}},
+        BadInput{"ZeroTimeseriesEvery", "[output]\ntimeseries_every = 0\n" + P,
+                 {"output.timeseries_every = 0", "[1,"}},
+        BadInput{"NegativeProgressSeconds", "[output]\nprogress_seconds = -1\n" + P,
+                 {"output.progress_seconds = -1", "[0, inf)"}}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace cohdem
