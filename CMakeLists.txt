@@ -15,10 +15,8 @@ option(COHDEM_TESTS "Build the tests" ON)
 
 include(cmake/Dependencies.cmake)
 
+# nvcc_wrapper forwards these to the host compiler in the CUDA variant.
 set(COHDEM_WARNINGS -Wall -Wextra)
-if(COHDEM_CUDA)
-  set(COHDEM_WARNINGS -Xcompiler=-Wall,-Wextra)
-endif()
 
 add_subdirectory(kernels)
 if(NOT COHDEM_CUDA)

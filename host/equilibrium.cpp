@@ -33,7 +33,9 @@ EquilibriumCheck EquilibriumCriterion::check(const StepTotals& totals, const dou
   c.max_force = totals.max_force;
   c.max_moment = totals.max_torque;
   c.stress_error = std::max(std::abs(stress[0][0] - pressure_), std::abs(stress[1][1] - pressure_));
-  c.kinetic_per_grain = (totals.kinetic_translation + totals.kinetic_rotation) / n_particles;
+    // A disk with no interacting pair spins freely forever (nothing can brake it) and carries no
+  // force: its spin does not count against equilibrium (docs/NUMERICS.md).
+  c.kinetic_per_grain = (totals.kinetic_translation + totals.kinetic_rotation - totals.free_rotation) / n_particles;
   c.force = c.max_force < force_tol_;
   c.moment = c.max_moment < moment_tol_;
   c.stress = !stress_controlled_ || c.stress_error < stress_tol_;

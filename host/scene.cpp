@@ -162,6 +162,13 @@ void read_material(const TableReader& r, MaterialSpec& m) {
   r.non_negative("mu", m.mu);
   r.non_negative("mu_R", m.mu_r);
   if (r.number("e_N", m.e_n)) r.require(m.e_n > 0 && m.e_n <= 1, "e_N", m.e_n, "(0, 1]");
+  if (r.number("tangential_damping", m.tangential_damping)) {
+    r.require(m.tangential_damping >= 0 && m.tangential_damping <= 1, "tangential_damping", m.tangential_damping,
+              "[0, 1]");
+  }
+  if (r.number("rolling_damping", m.rolling_damping)) {
+    r.require(m.rolling_damping >= 0 && m.rolling_damping <= 1, "rolling_damping", m.rolling_damping, "[0, 1]");
+  }
   r.non_negative("F0", m.f0);
   if (r.number("D0", m.d0)) r.require(m.d0 >= 0, "D0", m.d0, "[0, inf)");
   r.require(m.f0 == 0 || m.d0 > 0, "D0", m.d0, "(0, inf) when F0 > 0");
@@ -287,7 +294,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     return TableReader(src, name, sub_table(root, src, name), keys);
   };
   // Fixed order whatever the file's: later tables depend on the material and grains.
-  read_material(reader("material", {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "F0", "D0"}),
+  read_material(reader("material", {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "tangential_damping", "rolling_damping", "F0", "D0"}),
                 s.material);
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
@@ -327,6 +334,8 @@ ContactParams Scene::contact_params() const {
   p.f0 = material.f0;
   p.d0 = material.d0;
   p.zeta = damping_ratio(material.e_n);
+  p.zeta_t = material.tangential_damping;
+  p.zeta_r = material.rolling_damping;
   return p;
 }
 

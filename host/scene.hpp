@@ -23,6 +23,10 @@ struct MaterialSpec {
   double mu = 0.5;     // [material] mu >= 0
   double mu_r = 0.0;   // [material] mu_R >= 0 (0: no rolling resistance)
   double e_n = 0.015;  // [material] e_N in (0, 1]
+  // [material] rolling_damping in [0, 1]: damping ratio of an optional rolling dashpot, not in
+  // SPEC's law (0, the default); it vanishes at rest, so it changes no equilibrium state.
+  double rolling_damping = 0.0;
+  double tangential_damping = 0.0;  // [material] tangential_damping in [0, 1]: the same for sliding
   double f0 = 1.0;     // [material] F0 >= 0 (0: cohesionless)
   double d0 = 1e-3;    // [material] D0 > 0 when F0 > 0
 };

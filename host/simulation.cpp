@@ -1,5 +1,6 @@
 #include "simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
@@ -26,10 +27,14 @@ CellControlSettings stress_control_for(const Scene& scene, double pressure, doub
   CellControlSettings s;
   s.mode = CellControlSettings::Mode::stress;
   s.pressure = pressure;
-  s.mass = scene.numerics.cell_mass * total_mass;
   Scene at_p = scene;
   at_p.program.pressure = pressure;
   const double t0 = at_p.inertial_time();
+  // Mass unit of the cell: (F1 / a) T0^2, so that a stress error of order F1 / a changes the
+  // strain rate by order 1 / T0 in a time T0, whatever P and N (docs/NUMERICS.md).
+  const double f1 = std::max(scene.material.f0, pressure * scene.grains.d_max);
+  s.mass = scene.numerics.cell_mass * f1 / scene.grains.d_max * t0 * t0;
+  (void)total_mass;
   s.max_strain_rate = scene.numerics.inertia_number / t0;
   s.damping = scene.numerics.cell_damping / t0;
   return s;

@@ -10,8 +10,8 @@ namespace cohdem {
 // Columns of the pair-chunk partials.
 enum PairSlot { kVirialXX, kVirialXY, kVirialYX, kVirialYY, kInteracting, kTouching, kPairSlots };
 // Columns of the particle-chunk partials.
-enum ParticleSlot { kKineticTranslation, kKineticRotation, kMaxForce2, kMaxTorque, kMaxDisplacement2,
-                    kParticleSlots };
+enum ParticleSlot { kKineticTranslation, kKineticRotation, kFreeRotation, kMaxForce2, kMaxTorque,
+                    kMaxDisplacement2, kParticleSlots };
 
 using PartialsView = Kokkos::View<double**, Kokkos::LayoutRight, MemSpace>;
 

@@ -15,6 +15,8 @@ struct ContactParams {
   double f0 = 1.0;       // adhesion force F0 (0 disables adhesion)
   double d0 = 1e-3;      // range of the distant attraction D0
   double zeta = 0.8;     // damping ratio of the normal dashpot, from e_N
+  double zeta_t = 0.0;   // damping ratio of the optional tangential dashpot (0: SPEC's law)
+  double zeta_r = 0.0;   // damping ratio of the optional rolling dashpot (0: SPEC's law)
 };
 
 // Contact state bits stored per pair.
@@ -60,6 +62,20 @@ struct ContactLaw {
     if (f_t > bound) { f_t = bound; *sliding = true; }
     if (f_t < -bound) { f_t = -bound; *sliding = true; }
     return f_t;
+  }
+
+  // Optional tangential dashpot -2 zeta_t sqrt(m_ij K_T) (slip rate), below the Coulomb
+  // threshold only; like the rolling one it vanishes at rest.
+  KOKKOS_INLINE_FUNCTION double tangential_viscous(double slip_rate, double m_i, double m_j) const {
+    if (p.zeta_t == 0.0) return 0.0;
+    return -2.0 * p.zeta_t * dm::sqrt(m_i * m_j / (m_i + m_j) * p.k_t) * slip_rate;
+  }
+
+  // Optional rolling dashpot -2 zeta_r sqrt(I_ij K_R) (omega_i - omega_j), applied below the
+  // rolling threshold only: it vanishes at rest, so equilibrium states are those of SPEC's law.
+  KOKKOS_INLINE_FUNCTION double rolling_viscous(double relative_spin, double i_i, double i_j) const {
+    if (!Rolling || p.zeta_r == 0.0) return 0.0;
+    return -2.0 * p.zeta_r * dm::sqrt(i_i * i_j / (i_i + i_j) * p.k_r) * relative_spin;
   }
 
   // Incremental rolling moment from the relative rotation increment (omega_i - omega_j) dt.

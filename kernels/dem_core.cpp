@@ -9,7 +9,7 @@ namespace cohdem {
 namespace {
 
 const std::vector<bool> kPairIsMax(kPairSlots, false);
-const std::vector<bool> kParticleIsMax = {false, false, true, true, true};
+const std::vector<bool> kParticleIsMax = {false, false, false, true, true, true};
 
 }  // namespace
 
@@ -80,6 +80,7 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   const std::vector<double> parts = combine_partials(particle_partials_, kParticleIsMax);
   t.kinetic_translation = parts[kKineticTranslation];
   t.kinetic_rotation = parts[kKineticRotation];
+  t.free_rotation = parts[kFreeRotation];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
   return t;

@@ -12,6 +12,7 @@ namespace cohdem {
 struct StepTotals {
   double virial[2][2] = {{0, 0}, {0, 0}};  // sum over pairs of F_ij^a r_ij^b
   double kinetic_translation = 0.0, kinetic_rotation = 0.0;
+  double free_rotation = 0.0;  // rotational energy of disks without any interacting pair
   double max_force = 0.0, max_torque = 0.0;
   int interacting = 0;  // pairs with h < D0 (contacts and distant attractions)
   int touching = 0;     // contacts, h < 0

@@ -44,24 +44,28 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
   IndexView second_pairs = contacts.second_pairs();
   Vec2View fp = contacts.pair_force();
   ScalarView ti = contacts.torque_on_first(), tj = contacts.torque_on_second();
+  StateView state = contacts.state();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid;
   Kokkos::parallel_for(
       "cohdem::gather_and_kick", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
-        double ke_t = 0.0, ke_r = 0.0, max_f2 = 0.0, max_t = 0.0;
+        double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
           double fx = 0.0, fy = 0.0, t = 0.0;
+          int interacting = 0;
           for (int q = second_off(k); q < second_off(k + 1); ++q) {  // k is j: force on j
             const int p = second_pairs(q);
             fx += fp(p, 0);
             fy += fp(p, 1);
             t += tj(p);
+            interacting |= state(p);
           }
           for (int p = first_off(k); p < first_off(k + 1); ++p) {  // k is i: reaction
             fx -= fp(p, 0);
             fy -= fp(p, 1);
             t += ti(p);
+            interacting |= state(p);
           }
           f(k, 0) = fx;
           f(k, 1) = fy;
@@ -74,11 +78,13 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
           omega(k) = w;
           ke_t += 0.5 * m(k) * (vx * vx + vy * vy);
           ke_r += 0.5 * inertia(k) * w * w;
+          if (!interacting) free_r += 0.5 * inertia(k) * w * w;
           max_f2 = dm::max(max_f2, fx * fx + fy * fy);
           max_t = dm::max(max_t, dm::abs(t));
         }
         partials(chunk, kKineticTranslation) = ke_t;
         partials(chunk, kKineticRotation) = ke_r;
+        partials(chunk, kFreeRotation) = free_r;
         partials(chunk, kMaxForce2) = max_f2;
         partials(chunk, kMaxTorque) = max_t;
       });

@@ -15,7 +15,8 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
                     const PeriodicCell& after, Vec2View s_ref, PartialsView particle_partials);
 
 // Gathers per-pair forces onto the disks in fixed order, then the second half-kick; fills the
-// kinetic energies and the largest unbalanced force and moment of the chunk partials.
+// kinetic energies (with the spin energy of disks free of any interaction apart) and the
+// largest unbalanced force and moment of the chunk partials.
 void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
                      const PeriodicCell& mid, PartialsView particle_partials);
 

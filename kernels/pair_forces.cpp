@@ -11,7 +11,7 @@ void compute_pair_forces(const ContactParams& params, const Particles& particles
     const PairForceKernel<Law> kernel{law, cell, dt,
                                       particles.reduced_position(), particles.velocity(),
                                       particles.predicted_velocity(), particles.angular_velocity(),
-                                      particles.diameter(), particles.mass(),
+                                      particles.diameter(), particles.mass(), particles.inertia(),
                                       contacts.first_index(), contacts.second_index(),
                                       contacts.tangential_force(), contacts.rolling_moment(),
                                       contacts.normal_force(), contacts.torque_on_first(),

@@ -21,7 +21,7 @@ struct PairForceKernel {
   PeriodicCell cell;
   double dt;
   Vec2View s, v, v_pred;
-  ScalarView omega, d, m;
+  ScalarView omega, d, m, inertia;
   IndexView pi, pj;
   ScalarView f_t, gamma, f_n, torque_i, torque_j;
   Vec2View f_pair;
@@ -58,7 +58,7 @@ struct PairForceKernel {
       const double nx = rx / dist, ny = ry / dist;  // from i to j
       const double tx = -ny, ty = nx;
       const double h = dist - ri - rj;
-      double fn, ft = 0.0, g = 0.0;
+      double fn, ft = 0.0, ft_viscous = 0.0, g = 0.0, g_viscous = 0.0;
       unsigned char st;
       if (h >= 0.0) {  // distant attractive pair: normal force only, history dropped
         fn = law.attraction(h);
@@ -75,19 +75,22 @@ struct PairForceKernel {
         fn = fne + law.attraction(h) + law.viscous(h, h_rate, m(i), m(j));
         bool sliding, rolling_limit;
         ft = law.tangential(f_t(p), slip * dt, fne, &sliding);
+        if (!sliding) ft_viscous = law.tangential_viscous(slip, m(i), m(j));
         g = law.rolling_moment(gamma(p), (omega(i) - omega(j)) * dt, fne, &rolling_limit);
+        if (Law::rolling && !rolling_limit) g_viscous = law.rolling_viscous(omega(i) - omega(j), inertia(i), inertia(j));
         st = kContact | (sliding ? kSliding : 0) | (rolling_limit ? kRollingLimit : 0);
         touching += 1.0;
       }
       interacting += 1.0;
+      f_t(p) = ft;  // the history holds the spring part only
+      ft += ft_viscous;
       const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;  // on j from i
-      f_t(p) = ft;
       gamma(p) = g;
       f_n(p) = fn;
       f_pair(p, 0) = fx;
       f_pair(p, 1) = fy;
-      torque_i(p) = -ri * ft + g;
-      torque_j(p) = -rj * ft - g;
+      torque_i(p) = -ri * ft + g + g_viscous;
+      torque_j(p) = -rj * ft - g - g_viscous;
       state(p) = st;
       vxx += fx * rx;
       vxy += fx * ry;

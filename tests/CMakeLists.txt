@@ -38,5 +38,12 @@ set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "deter
 if(NOT COHDEM_CUDA)
   cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host)
   # Host-layer tests.
+  cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_host)
+  cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_host)
+
+  # The default scene, shortened, through the command-line program.
+  add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh
+           $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" TIMEOUT 900)
   cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
 endif()

@@ -1,0 +1,75 @@
+// Restart: a run saved to a run file, read back and continued, ends bitwise equal to the run that
+// never stopped.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "host/run_file.hpp"
+#include "host_setup.hpp"
+
+namespace cohdem::test {
+namespace {
+
+void expect_same_bits(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double))) << what;
+}
+
+TEST(Restart, ContinuesExactlyAsUninterruptedRun) {
+  const Scene scene = scene_of(R"(
+[material]
+mu_R = 0.005
+rolling_damping = 0.3
+[sample]
+N = 150
+phi = 0.5
+seed = 8
+[program]
+P_star = 1.0
+[output]
+timeseries_every = 100
+)");
+  const int half = 15000;
+  Simulation straight = stress_controlled(scene);
+  for (int k = 0; k < 2 * half; ++k) straight.step();
+
+  Simulation first = stress_controlled(scene);
+  for (int k = 0; k < half; ++k) first.step();
+  const auto dir = std::filesystem::temp_directory_path() / ("cohdem_restart_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string file = (dir / "run.h5").string();
+  std::filesystem::remove(file);
+  RunFile::create(file, scene.text);
+  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", false, {}, 0.0}, first.take_timeseries());
+
+  Simulation resumed(scene, RunFile::read_state(file, 0).state, /*has_forces=*/true);
+  double m = 0;
+  for (double x : resumed.snapshot().particles.mass) m += x;
+  resumed.set_cell_control(stress_control_for(scene, scene.program.pressure, m));
+  for (int k = 0; k < half; ++k) resumed.step();
+
+  const SystemState a = straight.snapshot(), b = resumed.snapshot();
+  EXPECT_GT(a.contacts.size(), 20);  // compressed enough to be a contact network
+  expect_same_bits(a.particles.sx, b.particles.sx, "sx");
+  expect_same_bits(a.particles.sy, b.particles.sy, "sy");
+  expect_same_bits(a.particles.vx, b.particles.vx, "vx");
+  expect_same_bits(a.particles.omega, b.particles.omega, "omega");
+  expect_same_bits(a.particles.fx, b.particles.fx, "fx");
+  expect_same_bits(a.particles.torque, b.particles.torque, "torque");
+  expect_same_bits(a.contacts.tangential_force, b.contacts.tangential_force, "tangential force");
+  expect_same_bits(a.contacts.rolling_moment, b.contacts.rolling_moment, "rolling moment");
+  EXPECT_EQ(0, std::memcmp(a.cell.length, b.cell.length, sizeof a.cell.length));
+  EXPECT_EQ(0, std::memcmp(a.cell.rate, b.cell.rate, sizeof a.cell.rate));
+  EXPECT_EQ(a.step, b.step);
+
+  // The time series continues too: rows of the resumed half equal the straight run's.
+  const auto straight_rows = straight.take_timeseries(), resumed_rows = resumed.take_timeseries();
+  ASSERT_EQ(straight_rows.size(), 300u);
+  ASSERT_EQ(resumed_rows.size(), 150u);
+  EXPECT_EQ(0, std::memcmp(&straight_rows[150], &resumed_rows[0], 150 * sizeof(TimeSeriesRow)));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace cohdem::test
