@@ -9,7 +9,7 @@ namespace cohdem {
 namespace {
 
 const std::vector<bool> kPairIsMax(kPairSlots, false);
-const std::vector<bool> kParticleIsMax = {false, false, false, true, true, true};
+const std::vector<bool> kParticleIsMax = {false, false, false, false, false, false, false, true, true, true};
 
 }  // namespace
 
@@ -70,10 +70,6 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   StepTotals t;
   if (contacts_.size() > 0) {
     const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
-    t.virial[0][0] = pairs[kVirialXX];
-    t.virial[0][1] = pairs[kVirialXY];
-    t.virial[1][0] = pairs[kVirialYX];
-    t.virial[1][1] = pairs[kVirialYY];
     t.interacting = int(pairs[kInteracting]);
     t.touching = int(pairs[kTouching]);
   }
@@ -81,6 +77,10 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   t.kinetic_translation = parts[kKineticTranslation];
   t.kinetic_rotation = parts[kKineticRotation];
   t.free_rotation = parts[kFreeRotation];
+  t.virial[0][0] = parts[kVirialXX];
+  t.virial[0][1] = parts[kVirialXY];
+  t.virial[1][0] = parts[kVirialYX];
+  t.virial[1][1] = parts[kVirialYY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
   return t;

@@ -15,7 +15,7 @@ void compute_pair_forces(const ContactParams& params, const Particles& particles
                                       contacts.first_index(), contacts.second_index(),
                                       contacts.tangential_force(), contacts.rolling_moment(),
                                       contacts.normal_force(), contacts.torque_on_first(),
-                                      contacts.torque_on_second(), contacts.pair_force(),
+                                      contacts.torque_on_second(), contacts.pair_force(), contacts.separation(),
                                       contacts.state(), pair_partials, contacts.size()};
     Kokkos::parallel_for("cohdem::pair_forces",
                          Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())), kernel);

@@ -1,6 +1,6 @@
 #pragma once
 // The contact kernel: one pass over the candidate pairs that evaluates the contact law, updates
-// the history and writes per-pair forces and torques, plus the chunk partials of the virial.
+// the history and writes per-pair forces, torques and separations, plus chunk pair counts.
 #include "chunk_sums.hpp"
 #include "contact_law.hpp"
 #include "contacts.hpp"
@@ -24,7 +24,7 @@ struct PairForceKernel {
   ScalarView omega, d, m, inertia;
   IndexView pi, pj;
   ScalarView f_t, gamma, f_n, torque_i, torque_j;
-  Vec2View f_pair;
+  Vec2View f_pair, r_pair;
   StateView state;
   PartialsView partials;
   int n_pairs;
@@ -35,13 +35,15 @@ struct PairForceKernel {
     f_n(p) = 0.0;
     f_pair(p, 0) = 0.0;
     f_pair(p, 1) = 0.0;
+    r_pair(p, 0) = 0.0;
+    r_pair(p, 1) = 0.0;
     torque_i(p) = 0.0;
     torque_j(p) = 0.0;
     state(p) = kNoInteraction;
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(int chunk) const {
-    double vxx = 0.0, vxy = 0.0, vyx = 0.0, vyy = 0.0, interacting = 0.0, touching = 0.0;
+    double interacting = 0.0, touching = 0.0;
     const int end = dm::min(n_pairs, (chunk + 1) * kChunk);
     for (int p = chunk * kChunk; p < end; ++p) {
       const int i = pi(p), j = pj(p);
@@ -92,15 +94,9 @@ struct PairForceKernel {
       torque_i(p) = -ri * ft + g + g_viscous;
       torque_j(p) = -rj * ft - g - g_viscous;
       state(p) = st;
-      vxx += fx * rx;
-      vxy += fx * ry;
-      vyx += fy * rx;
-      vyy += fy * ry;
+      r_pair(p, 0) = rx;
+      r_pair(p, 1) = ry;
     }
-    partials(chunk, kVirialXX) = vxx;
-    partials(chunk, kVirialXY) = vxy;
-    partials(chunk, kVirialYX) = vyx;
-    partials(chunk, kVirialYY) = vyy;
     partials(chunk, kInteracting) = interacting;
     partials(chunk, kTouching) = touching;
   }

@@ -67,7 +67,12 @@ timeseries_every = 100
   const auto straight_rows = straight.take_timeseries(), resumed_rows = resumed.take_timeseries();
   ASSERT_EQ(straight_rows.size(), 300u);
   ASSERT_EQ(resumed_rows.size(), 150u);
-  EXPECT_EQ(0, std::memcmp(&straight_rows[150], &resumed_rows[0], 150 * sizeof(TimeSeriesRow)));
+  for (size_t r = 0; r < resumed_rows.size(); ++r) {
+    const TimeSeriesRow &x = straight_rows[150 + r], &y = resumed_rows[r];
+    const double a_fields[] = {x.time, x.L1, x.L2, x.sigma1, x.sigma2, x.kinetic, x.max_force, x.max_moment, x.z};
+    const double b_fields[] = {y.time, y.L1, y.L2, y.sigma1, y.sigma2, y.kinetic, y.max_force, y.max_moment, y.z};
+    for (int f = 0; f < 9; ++f) ASSERT_EQ(a_fields[f], b_fields[f]) << "row " << r << " field " << f;
+  }
   std::filesystem::remove_all(dir);
 }
 
