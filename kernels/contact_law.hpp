@@ -46,11 +46,13 @@ struct ContactLaw {
     return 0.0;
   }
 
-  // alpha_N = 2 zeta sqrt(m_ij K_N); acts only in contact.
-  KOKKOS_INLINE_FUNCTION double viscous(double h, double h_rate, double m_i, double m_j) const {
-    if (h >= 0.0) return 0.0;
-    const double m_ij = m_i * m_j / (m_i + m_j);
-    return -2.0 * p.zeta * dm::sqrt(m_ij * p.k_n) * h_rate;
+  // alpha_N = 2 zeta sqrt(m_ij K_N), constant per pair (the kernel reads it precomputed).
+  KOKKOS_INLINE_FUNCTION double dashpot(double m_i, double m_j) const {
+    return 2.0 * p.zeta * dm::sqrt(m_i * m_j / (m_i + m_j) * p.k_n);
+  }
+  // F_N^v = -alpha_N dh/dt; acts only in contact.
+  KOKKOS_INLINE_FUNCTION double viscous(double h, double h_rate, double alpha) const {
+    return h < 0.0 ? -alpha * h_rate : 0.0;
   }
 
   // Incremental tangential force, clipped by the elastic normal force. Sets *sliding when clipped.

@@ -24,6 +24,9 @@ class Contacts {
   ScalarView rolling_moment() const { return gamma_; }
   StateView state() const { return state_; }
 
+  // Normal dashpot coefficient alpha_N = 2 zeta sqrt(m_ij K_N) of each pair, set at each build.
+  ScalarView dashpot() const { return alpha_; }
+
   // Outputs of the last force evaluation.
   ScalarView normal_force() const { return f_n_; }         // total F_N, compression positive
   Vec2View pair_force() const { return f_pair_; }          // force on j from i
@@ -37,7 +40,7 @@ class Contacts {
  private:
   int n_particles_ = 0, n_pairs_ = 0;
   IndexView i_, j_, first_offset_, second_offset_, second_pairs_;
-  ScalarView f_t_, gamma_, f_n_, torque_i_, torque_j_;
+  ScalarView f_t_, gamma_, f_n_, torque_i_, torque_j_, alpha_;
   Vec2View f_pair_, r_pair_;
   StateView state_;
 };

@@ -57,6 +57,7 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
     Contacts rebuilt;
     neighbors_.build(particles_, cell, contacts_, rebuilt);
     contacts_ = rebuilt;
+    compute_pair_constants(params_, particles_, contacts_);
     list_valid_ = true;
   }
   ensure_partials();

@@ -11,17 +11,19 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
   ScalarView m = particles.mass(), inertia = particles.inertia(), torque = particles.torque();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid, end = after;
+  const double dt_over_l[2] = {dt / mid.length[0], dt / mid.length[1]};
   Kokkos::parallel_for(
       "cohdem::kick_and_drift", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
         double max_d2 = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
+          const double inv_m = 1.0 / m(k);
           for (int a = 0; a < 2; ++a) {
-            const double acc = f(k, a) / m(k) - c.strain_rate[a] * v(k, a);
+            const double acc = f(k, a) * inv_m - c.strain_rate[a] * v(k, a);
             const double vh = v(k, a) + half * acc;
             v(k, a) = vh;
             vp(k, a) = vh + half * acc;
-            s(k, a) = fold_reduced(s(k, a) + dt * vh / c.length[a]);
+            s(k, a) = fold_reduced(s(k, a) + vh * dt_over_l[a]);
           }
           const double wh = omega(k) + half * torque(k) / inertia(k);
           omega(k) = wh;
@@ -75,8 +77,9 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
           f(k, 0) = fx;
           f(k, 1) = fy;
           torque(k) = t;
-          const double vx = v(k, 0) + half * (fx / m(k) - c.strain_rate[0] * v(k, 0));
-          const double vy = v(k, 1) + half * (fy / m(k) - c.strain_rate[1] * v(k, 1));
+          const double inv_m = 1.0 / m(k);
+          const double vx = v(k, 0) + half * (fx * inv_m - c.strain_rate[0] * v(k, 0));
+          const double vy = v(k, 1) + half * (fy * inv_m - c.strain_rate[1] * v(k, 1));
           const double w = omega(k) + half * t / inertia(k);
           v(k, 0) = vx;
           v(k, 1) = vy;

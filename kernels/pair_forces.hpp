@@ -15,6 +15,9 @@ namespace cohdem {
 void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
                          const PeriodicCell& cell, double dt, PartialsView pair_partials);
 
+// Fills the per-pair constants (dashpot coefficients) after a neighbor build.
+void compute_pair_constants(const ContactParams& params, const Particles& particles, Contacts& contacts);
+
 template <class Law>
 struct PairForceKernel {
   Law law;
@@ -23,7 +26,7 @@ struct PairForceKernel {
   Vec2View s, v, v_pred;
   ScalarView omega, d, m, inertia;
   IndexView pi, pj;
-  ScalarView f_t, gamma, f_n, torque_i, torque_j;
+  ScalarView f_t, gamma, f_n, torque_i, torque_j, alpha;
   Vec2View f_pair, r_pair;
   StateView state;
   PartialsView partials;
@@ -57,7 +60,8 @@ struct PairForceKernel {
         continue;
       }
       const double dist = dm::sqrt(r2);
-      const double nx = rx / dist, ny = ry / dist;  // from i to j
+      const double inv_dist = 1.0 / dist;
+      const double nx = rx * inv_dist, ny = ry * inv_dist;  // from i to j
       const double tx = -ny, ty = nx;
       const double h = dist - ri - rj;
       double fn, ft = 0.0, ft_viscous = 0.0, g = 0.0, g_viscous = 0.0;
@@ -74,7 +78,7 @@ struct PairForceKernel {
         // Normal rate at the end of the step, for the dashpot.
         const double h_rate = (v_pred(j, 0) - v_pred(i, 0) + ux) * nx + (v_pred(j, 1) - v_pred(i, 1) + uy) * ny;
         const double fne = law.elastic(h);
-        fn = fne + law.attraction(h) + law.viscous(h, h_rate, m(i), m(j));
+        fn = fne + law.attraction(h) + law.viscous(h, h_rate, alpha(p));
         bool sliding, rolling_limit;
         ft = law.tangential(f_t(p), slip * dt, fne, &sliding);
         if (!sliding) ft_viscous = law.tangential_viscous(slip, m(i), m(j));

@@ -11,9 +11,12 @@ struct PeriodicCell {
 
   KOKKOS_INLINE_FUNCTION double area() const { return length[0] * length[1]; }
 
-  // Nearest-image wrap of a reduced separation into [-1/2, 1/2).
+  // Nearest-image wrap of a reduced separation of two points of [0, 1) into [-1/2, 1/2).
+  // Comparisons, not floor(): floor is a library call on baseline x86-64 and dominated the
+  // pair kernel.
   KOKKOS_INLINE_FUNCTION static double wrap_reduced(double ds) {
-    return ds - dm::floor(ds + 0.5);
+    ds = ds >= 0.5 ? ds - 1.0 : ds;
+    return ds < -0.5 ? ds + 1.0 : ds;
   }
 
   // Real separation r_j - r_i from reduced positions (nearest image).
@@ -30,9 +33,9 @@ struct PeriodicCell {
   }
 };
 
-// Reduced coordinate folded back into [0, 1).
+// Reduced coordinate folded back into [0, 1) (any finite value).
 KOKKOS_INLINE_FUNCTION double fold_reduced(double s) {
-  s -= dm::floor(s);
+  if (s < 0.0 || s >= 1.0) s -= dm::floor(s);  // rare: a disk crossed the cell boundary
   return s < 1.0 ? s : 0.0;
 }
 
