@@ -288,9 +288,9 @@ TEST_F(RunFileTest, TruncatedFileIsReportedClearly) {
     expect_error([&] { RunFile::append(cut, make_record(5, 4, 1), {}); }, cut, "truncated or corrupt");
   }
   // Cut inside the superblock: no longer recognisable as HDF5 at all.
-  const std::string stub = path("stub.h5");
-  write_bytes(stub, bytes.substr(0, 4));
-  EXPECT_THROW(RunFile::state_count(stub), std::runtime_error);
+  const std::string tiny = path("tiny.h5");
+  write_bytes(tiny, bytes.substr(0, 4));
+  EXPECT_THROW(RunFile::state_count(tiny), std::runtime_error);
 }
 
 TEST_F(RunFileTest, InconsistentRecordIsRefusedAndFileUnchanged) {
