@@ -94,9 +94,7 @@ int run_command(const RunOptions& options) {
     }
 
     Simulation sim(scene, start, has_forces);
-    double total_mass = 0;
-    for (double m : start.particles.mass) total_mass += m;
-    sim.set_cell_control(stress_control_for(scene, scene.program.pressure, total_mass));
+    sim.set_cell_control(stress_control_for(scene, scene.program.pressure));
     if (!resume) {
       const auto parent = std::filesystem::path(out).parent_path();
       if (!parent.empty()) std::filesystem::create_directories(parent);
@@ -105,7 +103,7 @@ int run_command(const RunOptions& options) {
     }
 
     const EquilibriumCriterion criterion = criterion_for(scene, scene.program.pressure, true);
-    const double budget = scene.program.max_time * scene.inertial_time() - (sim.time() - 0.0);
+    const double budget = scene.program.max_time * scene.inertial_time() - sim.time();  // resumed runs
     const RelaxResult r = sim.relax(criterion, std::max(0.0, budget), scene.numerics.check_every,
                                     [&](const Progress& p) { print_progress(scene, p); },
                                     scene.output.progress_seconds);

@@ -23,7 +23,7 @@ EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool str
                               stress_controlled);
 }
 
-CellControlSettings stress_control_for(const Scene& scene, double pressure, double total_mass) {
+CellControlSettings stress_control_for(const Scene& scene, double pressure) {
   CellControlSettings s;
   s.mode = CellControlSettings::Mode::stress;
   s.pressure = pressure;
@@ -34,7 +34,6 @@ CellControlSettings stress_control_for(const Scene& scene, double pressure, doub
   // strain rate by order 1 / T0 in a time T0, whatever P and N (docs/NUMERICS.md).
   const double f1 = std::max(scene.material.f0, pressure * scene.grains.d_max);
   s.mass = scene.numerics.cell_mass * f1 / scene.grains.d_max * t0 * t0;
-  (void)total_mass;
   s.max_strain_rate = scene.numerics.inertia_number / t0;
   s.damping = scene.numerics.cell_damping / t0;
   return s;

@@ -78,6 +78,6 @@ class Simulation {
 // The equilibrium criterion of a scene at pressure P.
 EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool stress_controlled);
 // Stress control of a scene at pressure P (cap from I_a, mass from cell_mass).
-CellControlSettings stress_control_for(const Scene& scene, double pressure, double total_mass);
+CellControlSettings stress_control_for(const Scene& scene, double pressure);
 
 }  // namespace cohdem

@@ -9,18 +9,12 @@ namespace cohdem::test {
 // A scene from TOML text; the pressure given as in a scene file.
 inline Scene scene_of(const std::string& toml) { return parse_scene(toml, "test.toml"); }
 
-inline double total_mass(const SystemState& s) {
-  double m = 0;
-  for (double x : s.particles.mass) m += x;
-  return m;
-}
-
 // The random sample of a scene, with stress control on at the scene's pressure.
 inline Simulation stress_controlled(const Scene& scene) {
   SystemState start = random_sample(scene.grains, scene.sample.n, scene.sample.phi, scene.sample.seed);
   start.pressure = scene.program.pressure;
   Simulation sim(scene, start, false);
-  sim.set_cell_control(stress_control_for(scene, scene.program.pressure, total_mass(start)));
+  sim.set_cell_control(stress_control_for(scene, scene.program.pressure));
   return sim;
 }
 

@@ -44,9 +44,7 @@ timeseries_every = 100
   RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", false, {}, 0.0}, first.take_timeseries());
 
   Simulation resumed(scene, RunFile::read_state(file, 0).state, /*has_forces=*/true);
-  double m = 0;
-  for (double x : resumed.snapshot().particles.mass) m += x;
-  resumed.set_cell_control(stress_control_for(scene, scene.program.pressure, m));
+  resumed.set_cell_control(stress_control_for(scene, scene.program.pressure));
   for (int k = 0; k < half; ++k) resumed.step();
 
   const SystemState a = straight.snapshot(), b = resumed.snapshot();
