@@ -15,6 +15,7 @@
 #include "bench/lammps_data.hpp"
 #include "commands.hpp"
 #include "kernels/dem_core.hpp"
+#include "kernels/spatial_order.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -58,7 +59,9 @@ int run_child(const BenchOptions& o) {
   const PeerState peer = read_lammps_data(file);
   const ContactParams params = workload_params(o.child_state);
   DemCore core(params, NeighborSettings{params.f0 > 0 ? params.d0 : 0.0, 0.1, 1.0});
-  copy_to_device(peer.particles, core.particles());
+  // Stored along a Hilbert curve, as the engine stores the samples it prepares (LAMMPS likewise
+  // sorts its atoms spatially, every 1000 steps by default).
+  copy_to_device(reordered(peer.particles, hilbert_order(peer.particles, peer.length)), core.particles());
   PeriodicCell cell;
   cell.length[0] = peer.length[0];
   cell.length[1] = peer.length[1];

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "kernels/spatial_order.hpp"
+
 namespace cohdem {
 
 UniformRandom::UniformRandom(std::uint64_t seed) : state_(seed * 0x9E3779B97F4A7C15ull + 1) {}
@@ -67,6 +69,8 @@ SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint
       break;
     }
   }
+  // Inserted at random places, stored along a space-filling curve (kernels/spatial_order.hpp).
+  st.particles = reordered(p, hilbert_order(p, st.cell.length));
   return st;
 }
 

@@ -7,7 +7,8 @@ add_library(cohdem_kernels STATIC
   integrator.cpp
   chunk_sums.cpp
   snapshot.cpp
+  spatial_order.cpp
   dem_core.cpp)
 target_include_directories(cohdem_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cohdem_kernels PUBLIC Kokkos::kokkos)
-target_compile_options(cohdem_kernels PRIVATE ${COHDEM_WARNINGS})
+target_compile_options(cohdem_kernels PRIVATE ${COHDEM_WARNINGS} -fno-math-errno)

@@ -9,7 +9,7 @@ namespace cohdem {
 namespace {
 
 const std::vector<bool> kPairIsMax(kPairSlots, false);
-const std::vector<bool> kParticleIsMax = {false, false, false, false, false, false, false, true, true, true};
+const std::vector<bool> kParticleIsMax = {false, false, false, true, true, true};
 
 }  // namespace
 
@@ -22,13 +22,10 @@ void DemCore::set_contacts(const ContactSnapshot& contacts) {
 }
 
 void DemCore::ensure_partials() {
-  const int pair_chunks = std::max(1, chunk_count(contacts_.size()));
-  if (int(pair_partials_.extent(0)) != pair_chunks) {
-    pair_partials_ = PartialsView("pair_partials", pair_chunks, kPairSlots);
-  }
   const int particle_chunks = std::max(1, chunk_count(particles_.size()));
   if (int(particle_partials_.extent(0)) != particle_chunks) {
     particle_partials_ = PartialsView("particle_partials", particle_chunks, kParticleSlots);
+    pair_partials_ = PartialsView("pair_partials", particle_chunks, kPairSlots);
   }
 }
 
@@ -69,19 +66,17 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   gather_and_kick(particles_, contacts_, kick ? dt : 0.0, mid, particle_partials_);
 
   StepTotals t;
-  if (contacts_.size() > 0) {
-    const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
-    t.interacting = int(pairs[kInteracting]);
-    t.touching = int(pairs[kTouching]);
-  }
+  const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
+  t.interacting = int(pairs[kInteracting]);
+  t.touching = int(pairs[kTouching]);
+  t.virial[0][0] = pairs[kVirialXX];
+  t.virial[0][1] = pairs[kVirialXY];
+  t.virial[1][0] = pairs[kVirialYX];
+  t.virial[1][1] = pairs[kVirialYY];
   const std::vector<double> parts = combine_partials(particle_partials_, kParticleIsMax);
   t.kinetic_translation = parts[kKineticTranslation];
   t.kinetic_rotation = parts[kKineticRotation];
   t.free_rotation = parts[kFreeRotation];
-  t.virial[0][0] = parts[kVirialXX];
-  t.virial[0][1] = parts[kVirialXY];
-  t.virial[1][0] = parts[kVirialYX];
-  t.virial[1][1] = parts[kVirialYY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
   return t;

@@ -42,37 +42,26 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
   Vec2View v = particles.velocity(), f = particles.force();
   ScalarView omega = particles.angular_velocity(), torque = particles.torque();
   ScalarView m = particles.mass(), inertia = particles.inertia();
-  IndexView first_off = contacts.first_offset(), second_off = contacts.second_offset();
-  IndexView second_pairs = contacts.second_pairs();
-  Vec2View fp = contacts.pair_force(), rp = contacts.separation();
-  ScalarView ti = contacts.torque_on_first(), tj = contacts.torque_on_second();
-  StateView state = contacts.state();
+  IndexView second_off = contacts.second_offset(), second_pairs = contacts.second_pairs();
+  Vec2View fp = contacts.pair_force();
+  ScalarView tj = contacts.torque_on_second();
+  StateView state = contacts.state(), row_state = contacts.row_state();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid;
   Kokkos::parallel_for(
       "cohdem::gather_and_kick", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
         double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0;
-        double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
-          double fx = 0.0, fy = 0.0, t = 0.0;
-          int interacting = 0;
+          // The pair kernel left the sums over k's own row (k as first disk) in f and torque.
+          double fx = f(k, 0), fy = f(k, 1), t = torque(k);
+          int interacting = row_state(k);
           for (int q = second_off(k); q < second_off(k + 1); ++q) {  // k is j: force on j
             const int p = second_pairs(q);
             fx += fp(p, 0);
             fy += fp(p, 1);
             t += tj(p);
             interacting |= state(p);
-          }
-          for (int p = first_off(k); p < first_off(k + 1); ++p) {  // k is i: reaction
-            fx -= fp(p, 0);
-            fy -= fp(p, 1);
-            t += ti(p);
-            interacting |= state(p);
-            wxx += fp(p, 0) * rp(p, 0);  // each pair's virial counted once, at its first disk
-            wxy += fp(p, 0) * rp(p, 1);
-            wyx += fp(p, 1) * rp(p, 0);
-            wyy += fp(p, 1) * rp(p, 1);
           }
           f(k, 0) = fx;
           f(k, 1) = fy;
@@ -93,10 +82,6 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
         partials(chunk, kKineticTranslation) = ke_t;
         partials(chunk, kKineticRotation) = ke_r;
         partials(chunk, kFreeRotation) = free_r;
-        partials(chunk, kVirialXX) = wxx;
-        partials(chunk, kVirialXY) = wxy;
-        partials(chunk, kVirialYX) = wyx;
-        partials(chunk, kVirialYY) = wyy;
         partials(chunk, kMaxForce2) = max_f2;
         partials(chunk, kMaxTorque) = max_t;
       });

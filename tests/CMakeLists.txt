@@ -22,6 +22,7 @@ cohdem_add_test(test_pair_dynamics SOURCES test_pair_dynamics.cpp LIBS cohdem_ke
 cohdem_add_test(test_contact_law SOURCES test_contact_law.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_conservation SOURCES test_conservation.cpp LIBS cohdem_kernels)
+cohdem_add_test(test_spatial_order SOURCES test_spatial_order.cpp LIBS cohdem_kernels)
 
 # Bitwise determinism across thread counts: the same run with 1 and 2 threads, digests compared.
 add_executable(determinism_probe determinism_probe.cpp)
