@@ -1,7 +1,6 @@
 // `cohdem info RUN.h5`: what a run file holds, one line per state.
 #include <fmt/core.h>
 
-#include <cmath>
 #include <exception>
 
 #include "commands.hpp"
@@ -14,18 +13,17 @@ int info_command(const std::string& path) {
     const int n = RunFile::state_count(path);
     const auto rows = RunFile::read_timeseries(path);
     fmt::print("{}: {} states, {} time-series rows\n", path, n, rows.size());
-    fmt::print("{:>5} {:>14} {:>12} {:>10} {:>6} {:>9} {:>11} {:>11} {:>11} {:>7} {:>6}  {}\n", "state", "label",
-               "time", "step", "N", "Phi", "P", "sigma_1", "sigma_2", "z", "equil", "criteria F M S K");
+    fmt::print("{:>5} {:<26} {:>12} {:>10} {:>6} {:>9} {:>11} {:>11} {:>11} {:>7} {:>6} {:>6} {:>6} {:>10} {:>6}  {}\n",
+               "state", "label", "time", "step", "N", "Phi", "P", "sigma_1", "sigma_2", "z", "z+", "z-", "z0",
+               "stage_time", "goal", "criteria F M S K");
     for (int k = 0; k < n; ++k) {
       const StateRecord r = RunFile::read_state(path, k);
       const SystemState& s = r.state;
-      double area = 0;
-      for (double d : s.particles.diameter) area += M_PI * d * d / 4;
-      const double phi = area / (s.cell.length[0] * s.cell.length[1]);
-      const double z = 2.0 * s.contacts.size() / std::max(1, s.particles.size());
-      fmt::print("{:>5} {:>14} {:>12.6g} {:>10} {:>6} {:>9.5f} {:>11.5g} {:>11.5g} {:>11.5g} {:>7.4f} {:>6}  {}\n", k,
-                 r.label, s.time, s.step, s.particles.size(), phi, s.pressure, s.stress[0][0], s.stress[1][1], z,
-                 r.equilibrated ? "yes" : "no",
+      const StateSummary& m = r.summary;
+      fmt::print("{:>5} {:<26} {:>12.6g} {:>10} {:>6} {:>9.5f} {:>11.5g} {:>11.5g} {:>11.5g} {:>7.4f} {:>6.3f} {:>6.3f} "
+                 "{:>6.3f} {:>10.4g} {:>6}  {}\n",
+                 k, r.label, s.time, s.step, s.particles.size(), m.phi, s.pressure, s.stress[0][0], s.stress[1][1], m.z,
+                 m.z_plus, m.z_minus, m.z_zero, r.stage_time, r.equilibrated ? "yes" : "no",
                  fmt::format("{} {} {} {}", int(r.criteria.force), int(r.criteria.moment), int(r.criteria.stress),
                              int(r.criteria.kinetic)));
     }

@@ -1,16 +1,19 @@
-// `cohdem run SCENE`: prepares the sample, compresses it under stress control to the target
-// pressure and equilibrates it, saving states to the run file; resumes a run file left behind.
+// `cohdem run SCENE`: every sample of the scene's campaign through its preparation and loading
+// program, each equilibrium state saved as it is reached; resumes run files left behind; writes
+// the campaign summary.
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 
 #include "commands.hpp"
-#include "host/random_sample.hpp"
+#include "host/campaign.hpp"
 #include "host/run_file.hpp"
+#include "host/sample_run.hpp"
 #include "host/scene.hpp"
-#include "host/simulation.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -18,15 +21,16 @@ namespace {
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotEquilibrated = 3;
 
-double reduced_pressure(const Scene& s, double p) {
-  return s.material.f0 > 0 ? p * s.grains.d_max / s.material.f0 : p / s.material.k_n;
+std::string type_list(const Scene& s) {
+  std::string out;
+  for (SampleType t : s.sample.types) out += (out.empty() ? "" : ", ") + std::string(sample_type_name(t));
+  return out;
 }
-const char* pressure_name(const Scene& s) { return s.material.f0 > 0 ? "P*" : "P/K_N"; }
 
-void print_plan(const Scene& s, const std::string& out, bool resume) {
+void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   const ContactParams c = s.contact_params();
-  fmt::print("scene {}: {} sample, N = {}, phi = {}, seed {}\n", s.source, s.sample.type, s.sample.n,
-             s.sample.phi, s.sample.seed);
+  fmt::print("scene {}: {} sample(s) of N = {} ({}; seeds {} to {}), Phi_I = {}\n", s.source, samples.size(),
+             s.sample.n, type_list(s), s.sample.seed, s.sample.seed + s.sample.samples - 1, s.sample.phi);
   if (c.f0 > 0) {
     fmt::print("  material: kappa = a K_N/F0 = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {} (zeta {:.4f}), "
                "D0/a = {:.3g}, K_R/(K_N a^2) = {:.3g}, mu_R/a = {:.3g}\n",
@@ -36,23 +40,33 @@ void print_plan(const Scene& s, const std::string& out, bool resume) {
     fmt::print("  material: cohesionless, K_N = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {}, mu_R/a = {:.3g}\n",
                c.k_n, c.k_t / c.k_n, c.mu, s.material.e_n, c.mu_r / s.grains.d_max);
   }
-  const double t0 = s.inertial_time();
-  fmt::print("  program: {} to {} = {:.4g} (P = {:.4g}), budget {} T0 = {:.4g} (T0 = {:.4g})\n", s.program.type,
-             pressure_name(s), reduced_pressure(s, s.program.pressure), s.program.pressure,
-             s.program.max_time, s.program.max_time * t0, t0);
-  fmt::print("  numerics: dt = {:.4g} ({} sqrt(m_min/K_N); stability estimate {:.3g}), I_a = {}, skin {} a, "
-             "at most {:.3g} steps\n",
+  for (SampleType t : s.sample.types) {
+    const std::vector<Stage> plan = sample_plan(s, t);
+    fmt::print("  {}: {} states: {} ... {}\n", sample_type_name(t), plan.size(),
+               plan[first_program_stage(plan)].label, plan.back().label);
+  }
+  fmt::print("  program: {} = {:.4g} to {:.4g}, {} steps per decade{}, budget {} T0 per state\n", s.pressure_name(),
+             s.reduced_pressure(s.program.pressure), s.reduced_pressure(s.program.max_pressure),
+             s.program.steps_per_decade, s.program.decompress ? ", then back down" : "", s.program.max_time);
+  fmt::print("  numerics: dt = {:.4g} ({} sqrt(m_min/K_N); stability estimate {:.3g}), I_a = {}, skin {} a\n",
              s.time_step(), s.numerics.dt_fraction, stable_dt_fraction(s.material, s.grains),
-             s.numerics.inertia_number, s.numerics.skin, s.program.max_time * t0 / s.time_step());
-  fmt::print("  output: {}{}\n", out, resume ? " (exists: the run resumes from its last state)" : "");
+             s.numerics.inertia_number, s.numerics.skin);
+  fmt::print("  output: {}/\n", s.output.directory);
 }
 
-void print_progress(const Scene& s, const Progress& p) {
-  fmt::print(stderr,
-             "[run] t = {:.4g} T0 | {} = {:.4g} | Phi = {:.4f} | KE/grain = {:.3g} | max unbalance = {:.3g} | "
-             "{:.0f} s elapsed, at most {:.0f} s left (budget)\n",
-             p.time / s.inertial_time(), pressure_name(s), reduced_pressure(s, p.pressure), p.phi,
-             p.kinetic_per_grain, p.max_force, p.elapsed_wall, p.eta_wall);
+// Campaign ETA from the mean wall time of the dynamic states (not the fluid, which takes no
+// time) finished in this process.
+struct CampaignClock {
+  int total = 0, done = 0, finished_here = 0;
+  double seconds_here = 0;
+  double eta() const { return finished_here ? seconds_here / finished_here * (total - done) : NAN; }
+};
+
+std::string seconds(double s) {
+  if (!std::isfinite(s)) return "?";
+  if (s < 120) return fmt::format("{:.0f} s", s);
+  if (s < 7200) return fmt::format("{:.1f} min", s / 60);
+  return fmt::format("{:.1f} h", s / 3600);
 }
 
 }  // namespace
@@ -65,64 +79,78 @@ int run_command(const RunOptions& options) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return kExitBadInput;
   }
-  const std::string out = options.output.empty() ? scene.output.file : options.output;
-  const bool resume = std::filesystem::exists(out);
-  print_plan(scene, out, resume);
+  if (!options.output.empty()) scene.output.directory = options.output;
+  const std::vector<SampleId> samples = campaign_samples(scene);
+  print_plan(scene, samples);
   if (options.check_only) return 0;
 
   try {
-    SystemState start;
-    bool has_forces = false;
-    if (resume) {
-      const int n = RunFile::state_count(out);
-      if (RunFile::scene_text(out) != scene.text) {
-        fmt::print(stderr, "cohdem: {} was written by another scene; choose another output file\n", out);
-        return kExitBadInput;
+    CampaignClock clock;
+    // Dynamic stages among the first `upto` of a sample's plan.
+    auto dynamic_stages = [&](SampleType t, int upto) {
+      const std::vector<Stage> plan = sample_plan(scene, t);
+      int n = 0;
+      for (int k = 0; k < std::min(upto, int(plan.size())); ++k) n += plan[k].kind != Stage::Kind::fluid;
+      return n;
+    };
+    for (const SampleId& id : samples) clock.total += dynamic_stages(id.type, 1 << 30);
+    int done_before = 0;  // in the samples before this one
+    bool any_failed = false;
+    for (size_t k = 0; k < samples.size(); ++k) {
+      const SampleId& id = samples[k];
+      const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
+      int stages_run = 0;
+      const std::string path = sample_file(scene, id);
+      const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
+      const int planned = int(sample_plan(scene, id.type).size());
+      if (saved > 0 && saved < planned) fmt::print("{}: resumed from state {}\n", path, saved - 1);
+      clock.done = done_before + dynamic_stages(id.type, saved);
+      SampleCallbacks cb;
+      cb.progress_seconds = scene.output.progress_seconds;
+      cb.progress = [&](const StageProgress& p) {
+        std::string what = p.clusters >= 0 ? fmt::format("{} clusters", p.clusters)
+                                           : fmt::format("{} = {:.4g}", scene.pressure_name(),
+                                                         scene.reduced_pressure(p.pressure));
+        fmt::print(stderr,
+                   "[run] sample {}/{} {} | state {}/{} {} | t = {:.4g} T0 | {} | Phi = {:.4f} | KE/grain = {:.3g} | "
+                   "unbalance = {:.3g} | state: {} elapsed, at most {} left | campaign: about {} left\n",
+                   k + 1, samples.size(), name, p.stage + 1, p.stages, p.info->label, p.time, what, p.phi,
+                   p.kinetic_per_grain, p.max_force, seconds(p.elapsed), seconds(p.eta), seconds(clock.eta()));
+      };
+      cb.stage_done = [&](const Stage& st, const StateRecord& r) {
+        ++stages_run;
+        if (st.kind != Stage::Kind::fluid) {
+          ++clock.done;
+          ++clock.finished_here;
+          clock.seconds_here += r.wall_seconds;
+        }
+        const StateSummary& s = r.summary;
+        fmt::print("{} state {} {}: {} after {:.4g} T0 ({:.1f} s): Phi = {:.5f}, z = {:.4f} (z+ {:.3f}, z- {:.3f}, "
+                   "z0 {:.3f}), {} distant pairs\n",
+                   name, r.stage, st.label, r.equilibrated ? "done" : "GOAL MISSED",
+                   r.stage_time / scene.inertial_time_at(st.pressure), r.wall_seconds, s.phi, s.z, s.z_plus,
+                   s.z_minus, s.z_zero, s.distant);
+        if (!r.equilibrated && st.kind == Stage::Kind::relax)
+          fmt::print(stderr, "cohdem: {} state {} ({}) NOT equilibrated within {} T0{}\n", name, r.stage, st.label,
+                     scene.program.max_time, scene.program.stop_on_failure ? "; the sample stops here" : "; going on");
+        std::fflush(stdout);
+      };
+      const SampleOutcome out = run_sample(scene, id, cb);
+      if (stages_run > 0)
+        fmt::print("{}: wall time {:.1f} s: preparation {:.1f} s, loading program {:.1f} s, output {:.1f} s\n", name,
+                   out.preparation_seconds + out.program_seconds + out.output_seconds, out.preparation_seconds,
+                   out.program_seconds, out.output_seconds);
+      if (out.complete) {
+        fmt::print("{}: {}complete, {} states\n", path, stages_run == 0 ? "already " : "", out.states);
+      } else if (out.failed) {
+        any_failed = true;
+        fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       }
-      if (n == 0) throw std::runtime_error(out + " holds no state to resume from");
-      const StateRecord last = RunFile::read_state(out, n - 1);
-      if (last.equilibrated) {
-        fmt::print("{}: already complete ({} states, last: {})\n", out, n, last.label);
-        return 0;
-      }
-      fmt::print("resuming from state {} ({}), t = {:.6g}\n", n - 1, last.label, last.state.time);
-      start = last.state;
-      has_forces = true;
-    } else {
-      start = random_sample(scene.grains, scene.sample.n, scene.sample.phi, scene.sample.seed);
-      start.pressure = scene.program.pressure;
+      done_before += dynamic_stages(id.type, 1 << 30);
+      const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
+      if (k + 1 == samples.size()) fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
     }
-
-    Simulation sim(scene, start, has_forces);
-    sim.set_cell_control(stress_control_for(scene, scene.program.pressure));
-    if (!resume) {
-      const auto parent = std::filesystem::path(out).parent_path();
-      if (!parent.empty()) std::filesystem::create_directories(parent);
-      RunFile::create(out, scene.text);
-      RunFile::append(out, StateRecord{sim.snapshot(), "initial", false, {}, 0.0}, {});
-    }
-
-    const EquilibriumCriterion criterion = criterion_for(scene, scene.program.pressure, true);
-    const double budget = scene.program.max_time * scene.inertial_time() - sim.time();  // resumed runs
-    const RelaxResult r = sim.relax(criterion, std::max(0.0, budget), scene.numerics.check_every,
-                                    [&](const Progress& p) { print_progress(scene, p); },
-                                    scene.output.progress_seconds);
-    const EquilibriumCheck& c = r.last_check;
-    StateRecord rec{sim.snapshot(),
-                    fmt::format("{}={:.6g}", pressure_name(scene), reduced_pressure(scene, scene.program.pressure)),
-                    r.equilibrated, EquilibriumFlags{c.force, c.moment, c.stress, c.kinetic}, r.wall_seconds};
-    RunFile::append(out, rec, sim.take_timeseries());
-    fmt::print("{} after {:.4g} T0 ({} steps, {:.1f} s): Phi = {:.5f}, z = {:.4f}, sigma = ({:.6g}, {:.6g}), "
-               "max force {:.3g}, max moment {:.3g}, KE/grain {:.3g}\n",
-               r.equilibrated ? "equilibrated" : "NOT equilibrated", r.simulated_time / scene.inertial_time(),
-               r.steps, r.wall_seconds, sim.solid_fraction(), sim.coordination(), sim.stress()[0][0],
-               sim.stress()[1][1], c.max_force, c.max_moment, c.kinetic_per_grain);
-    fmt::print("saved to {}\n", out);
-    if (!r.equilibrated) {
-      fmt::print(stderr, "cohdem: the time budget was spent before equilibrium; criteria not met: {}\n", c.failed());
-      return kExitNotEquilibrated;
-    }
-    return 0;
+    return any_failed ? kExitNotEquilibrated : 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return 1;

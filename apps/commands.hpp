@@ -6,7 +6,7 @@ namespace cohdem::app {
 
 struct RunOptions {
   std::string scene_path;
-  std::string output;   // overrides [output] file when not empty
+  std::string output;   // overrides [output] directory when not empty
   bool check_only = false;
 };
 int run_command(const RunOptions& options);

@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   RunOptions run;
   auto* run_cmd = app.add_subcommand("run", "run a scene: prepare the sample, apply the loading program");
   run_cmd->add_option("scene", run.scene_path, "scene file (TOML)")->required();
-  run_cmd->add_option("-o,--output", run.output, "run file to write (default: the scene's [output] file)");
+  run_cmd->add_option("-o,--output", run.output, "folder of the run files (default: the scene's [output] directory)");
   run_cmd->add_flag("--check", run.check_only, "validate the scene and print the plan, write nothing");
   run_cmd->callback([&] { status = with_kokkos(threads, [&] { return run_command(run); }); });
 

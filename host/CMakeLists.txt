@@ -4,6 +4,10 @@ add_library(cohdem_host STATIC
   cell_control.cpp
   equilibrium.cpp
   random_sample.cpp
+  preparation.cpp
+  loading_program.cpp
+  sample_run.cpp
+  campaign.cpp
   run_file.cpp
   simulation.cpp
   scene.cpp

@@ -112,6 +112,11 @@ void write_state(const Io& io, hid_t file, const StateRecord& r) {
   write_attr(io, g, "equilibrated", &equilibrated);
   write_attr(io, g, "criteria", criteria, {4});
   write_attr(io, g, "wall_seconds", &r.wall_seconds);
+  write_attr(io, g, "stage", &r.stage);
+  write_attr(io, g, "stage_time", &r.stage_time);
+  const double summary[5] = {r.summary.phi, r.summary.z, r.summary.z_plus, r.summary.z_minus, r.summary.z_zero};
+  write_attr(io, g, "summary", summary, {5});
+  write_attr(io, g, "distant_pairs", &r.summary.distant);
   write_attr(io, g, "cell_length", s.cell.length, {2});
   write_attr(io, g, "cell_rate", s.cell.rate, {2});
   write_attr(io, g, "stress", &s.stress[0][0], {2, 2});
@@ -270,6 +275,11 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   read_attr(io, g, "criteria", criteria, 4);
   r.criteria = {criteria[0] != 0, criteria[1] != 0, criteria[2] != 0, criteria[3] != 0};
   r.wall_seconds = read_attr<double>(io, g, "wall_seconds");
+  r.stage = read_attr<int>(io, g, "stage");
+  r.stage_time = read_attr<double>(io, g, "stage_time");
+  double summary[5];
+  read_attr(io, g, "summary", summary, 5);
+  r.summary = {summary[0], summary[1], summary[2], summary[3], summary[4], read_attr<int>(io, g, "distant_pairs")};
   read_attr(io, g, "cell_length", s.cell.length, 2);
   read_attr(io, g, "cell_rate", s.cell.rate, 2);
   read_attr(io, g, "stress", &s.stress[0][0], 4);

@@ -23,19 +23,29 @@ struct EquilibriumFlags {
   bool all() const { return force && moment && stress && kinetic; }
 };
 
+// Structure of a state (SPEC section 7): solid fraction and coordination numbers, z split by
+// the sign of the normal force, zero within a tolerance.
+struct StateSummary {
+  double phi = 0, z = 0, z_plus = 0, z_minus = 0, z_zero = 0;
+  int distant = 0;  // distant attractive pairs, 0 < h < D0
+};
+
 struct StateRecord {
   SystemState state;
-  std::string label;          // e.g. "P*=0.01"
-  bool equilibrated = false;  // all criteria held
-  EquilibriumFlags criteria;  // which held
-  double wall_seconds = 0;    // time spent reaching it
+  std::string label;          // e.g. "compression P*=0.01"
+  int stage = -1;             // index of the stage of the sample's plan that ended here
+  bool equilibrated = false;  // the stage reached its goal (for relaxations: all criteria held)
+  EquilibriumFlags criteria;  // which held (relaxations only)
+  double wall_seconds = 0;    // wall time spent in the stage
+  double stage_time = 0;      // simulated time spent in the stage
+  StateSummary summary;
 };
 
 // Every function throws std::runtime_error naming the path and the problem when the file is
 // missing, not a cohdem run file, truncated or corrupt, or cannot be written.
 class RunFile {
  public:
-  static constexpr int format_version = 1;
+  static constexpr int format_version = 2;
 
   // Creates a new run file holding the scene text and no state. Never overwrites: throws if
   // the path exists.

@@ -96,6 +96,50 @@ class TableReader {
     return true;
   }
 
+  // A number or an array of numbers.
+  bool numbers(const char* key, std::vector<double>& out) const {
+    const toml::node* n = find(key);
+    if (!n) return false;
+    out.clear();
+    const toml::array* a = n->as_array();
+    if (!a) fail(fmt::format("{} must be an array of numbers, got {}", full(key), type_name(*n)));
+    for (const toml::node& e : *a) {
+      if (const auto* i = e.as_integer()) out.push_back(double(i->get()));
+      else if (const auto* f = e.as_floating_point(); f && std::isfinite(f->get())) out.push_back(f->get());
+      else fail(fmt::format("{} must be an array of finite numbers, got an element that is {}", full(key), type_name(e)));
+    }
+    return true;
+  }
+
+  // A string or an array of strings.
+  bool strings(const char* key, std::vector<std::string>& out) const {
+    const toml::node* n = find(key);
+    if (!n) return false;
+    out.clear();
+    if (const auto* s = n->as_string()) {
+      out.push_back(s->get());
+      return true;
+    }
+    const toml::array* a = n->as_array();
+    if (!a) fail(fmt::format("{} must be a string or an array of strings, got {}", full(key), type_name(*n)));
+    for (const toml::node& e : *a) {
+      const auto* s = e.as_string();
+      if (!s) fail(fmt::format("{} must be an array of strings, got an element that is {}", full(key), type_name(e)));
+      out.push_back(s->get());
+    }
+    if (out.empty()) fail(fmt::format("{} = [] is out of range: allowed at least one sample type", full(key)));
+    return true;
+  }
+
+  bool boolean(const char* key, bool& out) const {
+    const toml::node* n = find(key);
+    if (!n) return false;
+    const auto* b = n->as_boolean();
+    if (!b) fail(fmt::format("{} must be a boolean (true or false), got {}", full(key), type_name(*n)));
+    out = b->get();
+    return true;
+  }
+
   std::string full(const char* key) const { return name_ + "." + key; }
 
   [[noreturn]] void fail(const std::string& what) const {
@@ -182,13 +226,31 @@ void read_grains(const TableReader& r, GrainsSpec& g) {
             fmt::format("(0, d_max = {}]", g.d_max));
 }
 
-void read_sample(const TableReader& r, SampleSpec& s) {
-  choose(r, "type", s.type, {"random"});
+void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
+  std::vector<std::string> types;
+  if (r.strings("type", types)) {
+    s.types.clear();
+    for (const std::string& t : types) {
+      if (t == "type1") s.types.push_back(SampleType::type1);
+      else if (t == "type2") s.types.push_back(SampleType::type2);
+      else if (t == "cohesionless") s.types.push_back(SampleType::cohesionless);
+      else r.fail(fmt::format("sample.type = \"{}\" is not allowed: allowed \"type1\" | \"type2\" | \"cohesionless\"", t));
+    }
+  } else if (m.f0 == 0) {
+    s.types = {SampleType::cohesionless};
+  }
+  for (SampleType t : s.types) {
+    if (t == SampleType::cohesionless && m.f0 > 0)
+      r.fail("sample.type = \"cohesionless\" needs material.F0 = 0 (it is a cohesionless preparation)");
+    if (t != SampleType::cohesionless && m.f0 == 0)
+      r.fail(fmt::format("sample.type = \"{}\" needs adhesion, material.F0 > 0; a cohesionless scene uses "
+                         "sample.type = \"cohesionless\"", sample_type_name(t)));
+  }
   long long n = s.n;
   if (r.integer("N", n)) r.require(n >= 2 && n <= 100000000, "N", n, "[2, 100000000]");
   s.n = static_cast<int>(n);
   if (r.number("phi", s.phi)) {
-    std::string why = "random sequential insertion cannot reach more than 0.5";
+    std::string why = "random sequential insertion, which starts the hard-disk fluid, cannot reach more than 0.5";
     if (s.phi > kHexagonalPacking) why += "; above 0.9069 no cell can hold the disks at all";
     r.require(s.phi > 0 && s.phi <= 0.5, "phi", s.phi, "(0, 0.5]", why);
   }
@@ -197,9 +259,14 @@ void read_sample(const TableReader& r, SampleSpec& s) {
     r.require(seed >= 0, "seed", seed, fmt::format("[0, {}]", LLONG_MAX));
     s.seed = static_cast<std::uint64_t>(seed);
   }
+  r.count("samples", s.samples, 1);
+  r.count("mc_sweeps", s.mc_sweeps, 0);
+  r.positive("V0_over_Vstar", s.v0);
+  r.positive("aggregation_time", s.aggregation_time);
 }
 
-// Exactly one pressure key; P_star and P_over_KN are converted to the absolute P here.
+// Exactly one pressure unit: P_star, P_over_KN or P; every pressure of the program is converted
+// to the absolute P here.
 void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g,
                   ProgramSpec& p) {
   choose(r, "type", p.type, {"compress"});
@@ -211,20 +278,41 @@ void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec&
   if (given.empty()) r.fail(fmt::format("no pressure given: give {}", choice));
   if (given.find(" and ") != std::string::npos)
     r.fail(fmt::format("{} are given: give {}", given, choice));
-  double v = 0;
-  if (r.number("P_star", v)) {
-    if (m.f0 == 0)
-      r.fail("program.P_star needs adhesion, allowed only when material.F0 > 0 (P* = a P / F0);"
-             " a cohesionless scene gives program.P_over_KN or program.P");
-    r.require(v >= 0, "P_star", v, "[0, inf)");
-    p.pressure = v * m.f0 / g.d_max;
-  } else if (r.number("P_over_KN", v)) {
-    r.require(v >= 0, "P_over_KN", v, "[0, inf)");
-    p.pressure = v * m.k_n;
-  } else if (r.number("P", v)) {
-    r.require(v >= 0, "P", v, "[0, inf)");
-    p.pressure = v;
+  const char* unit = r.has("P_star") ? "P_star" : r.has("P_over_KN") ? "P_over_KN" : "P";
+  const std::string unit_s = unit;
+  if (unit_s == "P_star" && m.f0 == 0)
+    r.fail("program.P_star needs adhesion, allowed only when material.F0 > 0 (P* = a P / F0);"
+           " a cohesionless scene gives program.P_over_KN or program.P");
+  const double scale = unit_s == "P_star" ? m.f0 / g.d_max : unit_s == "P_over_KN" ? m.k_n : 1.0;
+  for (const char* other : {"P_star_max", "P_over_KN_max", "P_max"}) {
+    if (r.has(other) && std::string(other) != unit_s + "_max")
+      r.fail(fmt::format("program.{} does not match the unit of program.{}: give program.{}_max", other, unit, unit));
   }
+  double v = 0;
+  r.number(unit, v);
+  r.require(v >= 0, unit, v, "[0, inf)");
+  p.pressure = v * scale;
+  const std::string max_key = unit_s + "_max";
+  double top = v;
+  if (r.number(max_key.c_str(), top))
+    r.require(top >= v, max_key.c_str(), top, fmt::format("[{} = {}, inf)", r.full(unit), v));
+  p.max_pressure = top * scale;
+  r.count("steps_per_decade", p.steps_per_decade, 1);
+  r.boolean("decompress", p.decompress);
+  p.decompression_steps_per_decade = p.steps_per_decade;
+  r.count("decompression_steps_per_decade", p.decompression_steps_per_decade, 1);
+  std::vector<double> cycles;
+  if (r.numbers("cycles", cycles)) {
+    double previous = v;
+    for (double c : cycles) {
+      r.require(c > previous && c < top, "cycles", c,
+                fmt::format("increasing values in ({}, {}) (above the start, below {})", v, top, max_key),
+                "each cycle unloads from that pressure to the start and reloads past it");
+      previous = c;
+      p.cycles.push_back(c * scale);
+    }
+  }
+  if (v == 0 && top > 0) r.fail(fmt::format("program.{} = 0 cannot start a stepwise compression: give a start > 0", unit));
   r.positive("max_time", p.max_time);
   std::string on_failure = p.stop_on_failure ? "stop" : "continue";
   choose(r, "on_failure", on_failure, {"stop", "continue"});
@@ -247,6 +335,8 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
   r.positive("cell_mass", n.cell_mass);
   r.non_negative("cell_damping", n.cell_damping);
   r.count("check_every", n.check_every, 1);
+  if (r.number("local_damping", n.local_damping))
+    r.require(n.local_damping >= 0 && n.local_damping < 1, "local_damping", n.local_damping, "[0, 1)");
 }
 
 void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
@@ -257,8 +347,8 @@ void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
 }
 
 void read_output(const TableReader& r, OutputSpec& o) {
-  if (r.string("file", o.file) && o.file.empty())
-    r.fail("output.file = \"\" is out of range: allowed a non-empty file name");
+  if (r.string("directory", o.directory) && o.directory.empty())
+    r.fail("output.directory = \"\" is out of range: allowed a non-empty folder name");
   r.count("timeseries_every", o.timeseries_every, 1);
   r.non_negative("progress_seconds", o.progress_seconds);
 }
@@ -299,19 +389,22 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
   s.material.k_r = rolling_stiffness(s.material, s.grains);
-  read_sample(reader("sample", {"type", "N", "phi", "seed"}), s.sample);
+  read_sample(reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
+                                "aggregation_time"}),
+              s.material, s.sample);
   const TableReader program = reader(
-      "program", {"type", "P_star", "P_over_KN", "P", "max_time", "on_failure"});
+      "program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
+                  "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure"});
   read_program(program, s.material, s.grains, s.program);
   if (s.material.f0 == 0 && s.program.pressure == 0)
     program.fail("a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
                  "time scale T0 = sqrt(m / P)");
   read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass",
-                                    "cell_damping", "check_every"}),
+                                    "cell_damping", "check_every", "local_damping"}),
                 s.material, s.grains, s.numerics);
   read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
                    s.equilibrium);
-  read_output(reader("output", {"file", "timeseries_every", "progress_seconds"}), s.output);
+  read_output(reader("output", {"directory", "timeseries_every", "progress_seconds"}), s.output);
   return s;
 }
 
@@ -351,6 +444,26 @@ double Scene::inertial_time() const {
   if (program.pressure > 0) return std::sqrt(grains.mass_max / program.pressure);
   throw SceneError(fmt::format(
       "scene {}: a cohesionless scene (material.F0 = 0) needs a pressure P > 0 for T0", source));
+}
+
+const char* sample_type_name(SampleType t) {
+  switch (t) {
+    case SampleType::type1: return "type1";
+    case SampleType::type2: return "type2";
+    default: return "cohesionless";
+  }
+}
+
+double Scene::reduced_pressure(double p) const {
+  return material.f0 > 0 ? p * grains.d_max / material.f0 : p / material.k_n;
+}
+
+const char* Scene::pressure_name() const { return material.f0 > 0 ? "P*" : "P/K_N"; }
+
+double Scene::inertial_time_at(double p) const {
+  if (material.f0 > 0) return inertial_time();
+  if (p > 0) return std::sqrt(grains.mass_max / p);
+  return inertial_time();
 }
 
 double Scene::force_scale() const {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "kernels/contact_law.hpp"
 
@@ -37,18 +38,33 @@ struct GrainsSpec {
   double mass_max = 1.0;  // [grains] mass_max = m, mass of a disk of diameter a, > 0
 };
 
+// Preparations of SPEC section 6.
+enum class SampleType { type1, type2, cohesionless };
+const char* sample_type_name(SampleType t);  // "type1", "type2", "cohesionless"
+
 struct SampleSpec {
-  std::string type = "random";  // [sample] type: "random" (non-overlapping disks)
+  // [sample] type: "type1" | "type2" | "cohesionless", or an array of them (a campaign).
+  std::vector<SampleType> types = {SampleType::type1};
   int n = 1400;                 // [sample] N >= 2
-  double phi = 0.36;            // [sample] phi: initial solid fraction in (0, 0.5]
-  std::uint64_t seed = 1;       // [sample] seed
+  double phi = 0.36;            // [sample] phi: solid fraction Phi_I of the fluid, in (0, 0.5]
+  std::uint64_t seed = 1;       // [sample] seed: of the first sample
+  int samples = 1;              // [sample] samples >= 1: seeds seed, seed + 1, ...
+  int mc_sweeps = 200;          // [sample] mc_sweeps >= 0: hard-disk Monte Carlo sweeps of the fluid
+  double v0 = 9.5;              // [sample] V0_over_Vstar > 0: type 2 agitation, V0 / V*
+  double aggregation_time = 5e3;  // [sample] aggregation_time > 0: type 2 budget, units of T0
 };
 
-// Exactly one of [program] P_star (= a P / F0, needs F0 > 0), P_over_KN or P (absolute).
+// Exactly one of [program] P_star (= a P / F0, needs F0 > 0), P_over_KN or P (absolute) for the
+// pressure of the prepared sample, and the same unit for the rest (P_star_max, cycles, ...).
 struct ProgramSpec {
-  std::string type = "compress";  // [program] type: "compress" (to P, then equilibrate)
-  double pressure = 0.0;          // resolved absolute pressure P >= 0
-  double max_time = 2e4;          // [program] max_time > 0: time budget in units of T0
+  std::string type = "compress";  // [program] type: "compress" (stepwise, SPEC section 6)
+  double pressure = 0.0;          // resolved absolute pressure P >= 0 of the prepared sample
+  double max_pressure = -1.0;     // [program] P_star_max (...): top of the compression, >= P; default P
+  int steps_per_decade = 8;       // [program] steps_per_decade >= 1: pressure factor 10^(1/n) per step
+  bool decompress = false;        // [program] decompress: back down to P after the top
+  int decompression_steps_per_decade = 8;  // [program] decompression_steps_per_decade >= 1
+  std::vector<double> cycles;     // [program] cycles: unload at these pressures, reload past them
+  double max_time = 2e4;          // [program] max_time > 0: time budget per state, units of T0
   bool stop_on_failure = true;    // [program] on_failure = "stop" | "continue"
 };
 
@@ -59,6 +75,9 @@ struct NumericsSpec {
   double cell_mass = 1.0;        // [numerics] cell_mass: in units of the total grain mass, > 0
   double cell_damping = 0.0;     // [numerics] cell_damping: >= 0, in units of 1/T0
   int check_every = 100;         // [numerics] check_every: steps between equilibrium checks >= 1
+  // [numerics] local_damping in [0, 1): local (non-viscous) damping of the relaxations towards
+  // equilibrium, never of the type-2 aggregation; 0 (default): Newton's equations unchanged.
+  double local_damping = 0.0;
 };
 
 struct EquilibriumSpec {  // tolerance factors of SPEC section 5, all > 0
@@ -69,7 +88,8 @@ struct EquilibriumSpec {  // tolerance factors of SPEC section 5, all > 0
 };
 
 struct OutputSpec {
-  std::string file = "cohdem_run.h5";  // [output] file (relative to the working directory)
+  // [output] directory: one run file per sample (TYPE_sSEED.h5) and the campaign summary.
+  std::string directory = "cohdem_out";
   int timeseries_every = 1000;         // [output] timeseries_every: steps between rows >= 1
   double progress_seconds = 5.0;       // [output] progress_seconds: between progress lines, >= 0
 };
@@ -91,6 +111,9 @@ struct Scene {
   double time_step() const;     // dt_fraction sqrt(m_min / K_N)
   double inertial_time() const; // T0 = sqrt(a m / F0), or sqrt(m / P) without adhesion
   double force_scale() const;   // F1 = max(F0, P a)
+  double reduced_pressure(double p) const;  // P* = a P / F0, or P / K_N without adhesion
+  const char* pressure_name() const;        // "P*" or "P/K_N"
+  double inertial_time_at(double p) const;  // T0 at pressure P (differs from T0 only if F0 = 0)
 };
 
 // Parses and validates a scene. Throws SceneError naming the key and the allowed range.

@@ -34,6 +34,8 @@ class Simulation {
   Simulation(const Scene& scene, const SystemState& state, bool has_forces);
 
   void set_cell_control(const CellControlSettings& settings);
+  // Local damping of the grains' motion (kernels/integrator.hpp), for relaxations only.
+  void set_local_damping(double lambda) { core_.set_local_damping(lambda); }
   const CellControl& cell_control() const { return control_; }
 
   // Advances one time step.

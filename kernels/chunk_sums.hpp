@@ -7,11 +7,13 @@
 
 namespace cohdem {
 
-// Columns of the partials of the pair kernel (one row per chunk of first disks).
-enum PairSlot { kInteracting, kTouching, kVirialXX, kVirialXY, kVirialYX, kVirialYY, kPairSlots };
+// Columns of the pair-chunk partials.
+enum PairSlot { kInteracting, kTouching, kPairSlots };
 // Columns of the particle-chunk partials.
-enum ParticleSlot { kKineticTranslation, kKineticRotation, kFreeRotation, kMaxForce2, kMaxTorque,
-                    kMaxDisplacement2, kParticleSlots };
+// The virial is summed per disk over its first-index pairs, so that it does not depend on which
+// non-interacting pairs the Verlet list happens to hold.
+enum ParticleSlot { kKineticTranslation, kKineticRotation, kFreeRotation, kVirialXX, kVirialXY, kVirialYX,
+                    kVirialYY, kMaxForce2, kMaxTorque, kMaxDisplacement2, kParticleSlots };
 
 using PartialsView = Kokkos::View<double**, Kokkos::LayoutRight, MemSpace>;
 

@@ -7,7 +7,6 @@ void Contacts::allocate(int n_particles, int n_pairs) {
     n_particles_ = n_particles;
     first_offset_ = IndexView("first_offset", n_particles + 1);
     second_offset_ = IndexView("second_offset", n_particles + 1);
-    row_state_ = StateView("row_state", n_particles);
   }
   n_pairs_ = n_pairs;
   // Rebuilds are rare: storage is sized exactly, so every kernel can rely on View extents.
@@ -20,6 +19,8 @@ void Contacts::allocate(int n_particles, int n_pairs) {
   f_n_ = ScalarView("normal_force", n_pairs);
   alpha_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "dashpot"), n_pairs);
   f_pair_ = Vec2View("pair_force", n_pairs);
+  r_pair_ = Vec2View("separation", n_pairs);
+  torque_i_ = ScalarView("torque_on_first", n_pairs);
   torque_j_ = ScalarView("torque_on_second", n_pairs);
 }
 

@@ -30,9 +30,9 @@ class Contacts {
   // Outputs of the last force evaluation.
   ScalarView normal_force() const { return f_n_; }         // total F_N, compression positive
   Vec2View pair_force() const { return f_pair_; }          // force on j from i
+  Vec2View separation() const { return r_pair_; }          // r_j - r_i (zero if not interacting)
+  ScalarView torque_on_first() const { return torque_i_; }
   ScalarView torque_on_second() const { return torque_j_; }
-  // Per disk: the states of its first-index row or'ed together (nonzero if any interacts).
-  StateView row_state() const { return row_state_; }
 
   // Allocates storage for n pairs among n_particles disks (contents undefined).
   void allocate(int n_particles, int n_pairs);
@@ -40,9 +40,9 @@ class Contacts {
  private:
   int n_particles_ = 0, n_pairs_ = 0;
   IndexView i_, j_, first_offset_, second_offset_, second_pairs_;
-  ScalarView f_t_, gamma_, f_n_, torque_j_, alpha_;
-  Vec2View f_pair_;
-  StateView state_, row_state_;
+  ScalarView f_t_, gamma_, f_n_, torque_i_, torque_j_, alpha_;
+  Vec2View f_pair_, r_pair_;
+  StateView state_;
 };
 
 }  // namespace cohdem

@@ -9,7 +9,7 @@ namespace cohdem {
 namespace {
 
 const std::vector<bool> kPairIsMax(kPairSlots, false);
-const std::vector<bool> kParticleIsMax = {false, false, false, true, true, true};
+const std::vector<bool> kParticleIsMax = {false, false, false, false, false, false, false, true, true, true};
 
 }  // namespace
 
@@ -22,10 +22,13 @@ void DemCore::set_contacts(const ContactSnapshot& contacts) {
 }
 
 void DemCore::ensure_partials() {
+  const int pair_chunks = std::max(1, chunk_count(contacts_.size()));
+  if (int(pair_partials_.extent(0)) != pair_chunks) {
+    pair_partials_ = PartialsView("pair_partials", pair_chunks, kPairSlots);
+  }
   const int particle_chunks = std::max(1, chunk_count(particles_.size()));
   if (int(particle_partials_.extent(0)) != particle_chunks) {
     particle_partials_ = PartialsView("particle_partials", particle_chunks, kParticleSlots);
-    pair_partials_ = PartialsView("pair_partials", particle_chunks, kPairSlots);
   }
 }
 
@@ -38,14 +41,17 @@ StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell&
   ensure_partials();
   double max_displacement = 0.0;
   if (list_valid_) {
-    kick_and_drift(particles_, dt, mid, after, neighbors_.reference_position(), particle_partials_);
+    kick_and_drift(particles_, dt, mid, after, neighbors_.reference_position(), local_damping_, particle_partials_);
     max_displacement = std::sqrt(combine_partials(particle_partials_, kParticleIsMax)[kMaxDisplacement2]);
   } else {
     Vec2View s_now("s_now", particles_.size());
     Kokkos::deep_copy(s_now, particles_.reduced_position());
-    kick_and_drift(particles_, dt, mid, after, s_now, particle_partials_);
+    kick_and_drift(particles_, dt, mid, after, s_now, local_damping_, particle_partials_);
   }
-  return forces_and_kick(dt, after, mid, max_displacement, /*kick=*/true);
+  const StepTotals totals = forces_and_kick(dt, after, mid, max_displacement, /*kick=*/true);
+  // After the totals are read from the partials, which this reuses.
+  if (local_damping_ > 0.0) remove_mean_velocity(particles_, particle_partials_);
+  return totals;
 }
 
 StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
@@ -63,20 +69,22 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   at_end.strain_rate[0] = mid.strain_rate[0];
   at_end.strain_rate[1] = mid.strain_rate[1];
   compute_pair_forces(params_, particles_, contacts_, at_end, dt, pair_partials_);
-  gather_and_kick(particles_, contacts_, kick ? dt : 0.0, mid, particle_partials_);
+  gather_and_kick(particles_, contacts_, kick ? dt : 0.0, mid, local_damping_, particle_partials_);
 
   StepTotals t;
-  const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
-  t.interacting = int(pairs[kInteracting]);
-  t.touching = int(pairs[kTouching]);
-  t.virial[0][0] = pairs[kVirialXX];
-  t.virial[0][1] = pairs[kVirialXY];
-  t.virial[1][0] = pairs[kVirialYX];
-  t.virial[1][1] = pairs[kVirialYY];
+  if (contacts_.size() > 0) {
+    const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
+    t.interacting = int(pairs[kInteracting]);
+    t.touching = int(pairs[kTouching]);
+  }
   const std::vector<double> parts = combine_partials(particle_partials_, kParticleIsMax);
   t.kinetic_translation = parts[kKineticTranslation];
   t.kinetic_rotation = parts[kKineticRotation];
   t.free_rotation = parts[kFreeRotation];
+  t.virial[0][0] = parts[kVirialXX];
+  t.virial[0][1] = parts[kVirialXY];
+  t.virial[1][0] = parts[kVirialYX];
+  t.virial[1][1] = parts[kVirialYY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
   return t;

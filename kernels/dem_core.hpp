@@ -28,6 +28,11 @@ class DemCore {
   const ContactParams& params() const { return params_; }
   const NeighborList& neighbor_list() const { return neighbors_; }
 
+  // Local damping coefficient lambda in [0, 1) of the kicks (integrator.hpp); 0: Newton's
+  // equations as they are.
+  void set_local_damping(double lambda) { local_damping_ = lambda; }
+  double local_damping() const { return local_damping_; }
+
   // Replaces the contact history (restart); the next evaluation rebuilds the list around it.
   void set_contacts(const ContactSnapshot& contacts);
 
@@ -51,6 +56,7 @@ class DemCore {
   NeighborList neighbors_;
   PartialsView pair_partials_, particle_partials_;
   bool list_valid_ = false;
+  double local_damping_ = 0.0;
 };
 
 }  // namespace cohdem

@@ -3,7 +3,7 @@
 namespace cohdem {
 
 void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
-                    const PeriodicCell& after, Vec2View s_ref, PartialsView partials) {
+                    const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
   const int n = particles.size();
   Vec2View s = particles.reduced_position(), v = particles.velocity(), vp = particles.predicted_velocity();
   Vec2View f = particles.force();
@@ -19,13 +19,13 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
         for (int k = chunk * kChunk; k < stop; ++k) {
           const double inv_m = 1.0 / m(k);
           for (int a = 0; a < 2; ++a) {
-            const double acc = f(k, a) * inv_m - c.strain_rate[a] * v(k, a);
+            const double acc = locally_damped(f(k, a), v(k, a), lambda) * inv_m - c.strain_rate[a] * v(k, a);
             const double vh = v(k, a) + half * acc;
             v(k, a) = vh;
             vp(k, a) = vh + half * acc;
             s(k, a) = fold_reduced(s(k, a) + vh * dt_over_l[a]);
           }
-          const double wh = omega(k) + half * torque(k) / inertia(k);
+          const double wh = omega(k) + half * locally_damped(torque(k), omega(k), lambda) / inertia(k);
           omega(k) = wh;
           theta(k) += dt * wh;
           const double dx = end.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
@@ -36,26 +36,54 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
       });
 }
 
+void remove_mean_velocity(const Particles& particles, PartialsView partials) {
+  const int n = particles.size();
+  Vec2View v = particles.velocity();
+  ScalarView m = particles.mass();
+  Kokkos::parallel_for(
+      "cohdem::momentum", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
+        double px = 0.0, py = 0.0, mass = 0.0;
+        const int stop = dm::min(n, (chunk + 1) * kChunk);
+        for (int k = chunk * kChunk; k < stop; ++k) {
+          px += m(k) * v(k, 0);
+          py += m(k) * v(k, 1);
+          mass += m(k);
+        }
+        partials(chunk, 0) = px;
+        partials(chunk, 1) = py;
+        partials(chunk, 2) = mass;
+      });
+  const std::vector<double> sums = combine_partials(partials, std::vector<bool>(partials.extent(1), false));
+  if (sums[2] <= 0.0) return;
+  const double ux = sums[0] / sums[2], uy = sums[1] / sums[2];
+  Kokkos::parallel_for(
+      "cohdem::remove_drift", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        v(k, 0) -= ux;
+        v(k, 1) -= uy;
+      });
+}
+
 void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
-                     const PeriodicCell& mid, PartialsView partials) {
+                     const PeriodicCell& mid, double lambda, PartialsView partials) {
   const int n = particles.size();
   Vec2View v = particles.velocity(), f = particles.force();
   ScalarView omega = particles.angular_velocity(), torque = particles.torque();
   ScalarView m = particles.mass(), inertia = particles.inertia();
-  IndexView second_off = contacts.second_offset(), second_pairs = contacts.second_pairs();
-  Vec2View fp = contacts.pair_force();
-  ScalarView tj = contacts.torque_on_second();
-  StateView state = contacts.state(), row_state = contacts.row_state();
+  IndexView first_off = contacts.first_offset(), second_off = contacts.second_offset();
+  IndexView second_pairs = contacts.second_pairs();
+  Vec2View fp = contacts.pair_force(), rp = contacts.separation();
+  ScalarView ti = contacts.torque_on_first(), tj = contacts.torque_on_second();
+  StateView state = contacts.state();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid;
   Kokkos::parallel_for(
       "cohdem::gather_and_kick", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
         double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0;
+        double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
-          // The pair kernel left the sums over k's own row (k as first disk) in f and torque.
-          double fx = f(k, 0), fy = f(k, 1), t = torque(k);
-          int interacting = row_state(k);
+          double fx = 0.0, fy = 0.0, t = 0.0;
+          int interacting = 0;
           for (int q = second_off(k); q < second_off(k + 1); ++q) {  // k is j: force on j
             const int p = second_pairs(q);
             fx += fp(p, 0);
@@ -63,13 +91,23 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
             t += tj(p);
             interacting |= state(p);
           }
+          for (int p = first_off(k); p < first_off(k + 1); ++p) {  // k is i: reaction
+            fx -= fp(p, 0);
+            fy -= fp(p, 1);
+            t += ti(p);
+            interacting |= state(p);
+            wxx += fp(p, 0) * rp(p, 0);  // each pair's virial counted once, at its first disk
+            wxy += fp(p, 0) * rp(p, 1);
+            wyx += fp(p, 1) * rp(p, 0);
+            wyy += fp(p, 1) * rp(p, 1);
+          }
           f(k, 0) = fx;
           f(k, 1) = fy;
           torque(k) = t;
           const double inv_m = 1.0 / m(k);
-          const double vx = v(k, 0) + half * (fx * inv_m - c.strain_rate[0] * v(k, 0));
-          const double vy = v(k, 1) + half * (fy * inv_m - c.strain_rate[1] * v(k, 1));
-          const double w = omega(k) + half * t / inertia(k);
+          const double vx = v(k, 0) + half * (locally_damped(fx, v(k, 0), lambda) * inv_m - c.strain_rate[0] * v(k, 0));
+          const double vy = v(k, 1) + half * (locally_damped(fy, v(k, 1), lambda) * inv_m - c.strain_rate[1] * v(k, 1));
+          const double w = omega(k) + half * locally_damped(t, omega(k), lambda) / inertia(k);
           v(k, 0) = vx;
           v(k, 1) = vy;
           omega(k) = w;
@@ -82,6 +120,10 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
         partials(chunk, kKineticTranslation) = ke_t;
         partials(chunk, kKineticRotation) = ke_r;
         partials(chunk, kFreeRotation) = free_r;
+        partials(chunk, kVirialXX) = wxx;
+        partials(chunk, kVirialXY) = wxy;
+        partials(chunk, kVirialYX) = wyx;
+        partials(chunk, kVirialYY) = wyy;
         partials(chunk, kMaxForce2) = max_f2;
         partials(chunk, kMaxTorque) = max_t;
       });

@@ -8,16 +8,31 @@
 
 namespace cohdem {
 
+// Local (non-viscous, "Cundall") damping, a numerical device for quasi-static relaxation: each
+// force component is reduced by lambda |f| when it pushes along the velocity component and
+// raised when it brakes it, f - lambda |f| sign(v). It vanishes with the unbalanced force, so
+// equilibrium states are those of the contact law; the stored forces stay the physical ones.
+KOKKOS_INLINE_FUNCTION double locally_damped(double f, double v, double lambda) {
+  const double cut = lambda * dm::abs(f);
+  return v > 0.0 ? f - cut : (v < 0.0 ? f + cut : f);
+}
+
+// Subtracts the mass-weighted mean velocity: local damping does not conserve momentum, and a
+// uniform drift is a free mode of the periodic cell that nothing would ever stop. Sums per
+// chunk (first three columns of `particle_partials`), so thread counts give the same bits.
+void remove_mean_velocity(const Particles& particles, PartialsView particle_partials);
+
 // First half-kick and drift: v += dt/2 a, s += dt v / L_mid, theta += dt omega; writes the
 // predicted end-of-step velocity and the largest displacement since `s_ref` (cell `after`).
 // `mid` carries the mid-step lengths and strain rates.
 void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
-                    const PeriodicCell& after, Vec2View s_ref, PartialsView particle_partials);
+                    const PeriodicCell& after, Vec2View s_ref, double local_damping,
+                    PartialsView particle_partials);
 
 // Gathers per-pair forces onto the disks in fixed order, then the second half-kick; fills the
 // kinetic energies (with the spin energy of disks free of any interaction apart) and the
 // largest unbalanced force and moment of the chunk partials.
 void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
-                     const PeriodicCell& mid, PartialsView particle_partials);
+                     const PeriodicCell& mid, double local_damping, PartialsView particle_partials);
 
 }  // namespace cohdem

@@ -10,16 +10,15 @@ void compute_pair_forces(const ContactParams& params, const Particles& particles
     using Law = decltype(law);
     const PairForceKernel<Law> kernel{law, cell, dt,
                                       particles.reduced_position(), particles.velocity(),
-                                      particles.predicted_velocity(), particles.force(),
-                                      particles.angular_velocity(), particles.diameter(), particles.mass(),
-                                      particles.inertia(), particles.torque(),
-                                      contacts.first_offset(), contacts.second_index(),
+                                      particles.predicted_velocity(), particles.angular_velocity(),
+                                      particles.diameter(), particles.mass(), particles.inertia(),
+                                      contacts.first_index(), contacts.second_index(),
                                       contacts.tangential_force(), contacts.rolling_moment(),
-                                      contacts.normal_force(), contacts.torque_on_second(), contacts.dashpot(),
-                                      contacts.pair_force(), contacts.state(), contacts.row_state(),
-                                      pair_partials, particles.size()};
+                                      contacts.normal_force(), contacts.torque_on_first(),
+                                      contacts.torque_on_second(), contacts.dashpot(), contacts.pair_force(), contacts.separation(),
+                                      contacts.state(), pair_partials, contacts.size()};
     Kokkos::parallel_for("cohdem::pair_forces",
-                         Kokkos::RangePolicy<ExecSpace>(0, chunk_count(particles.size())), kernel);
+                         Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())), kernel);
   });
 }
 

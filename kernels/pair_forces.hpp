@@ -1,8 +1,6 @@
 #pragma once
-// The contact kernel: one pass over the candidate pairs, a chunk of first disks at a time, that
-// evaluates the contact law, updates the history, writes the per-pair force and torque on the
-// second disk, and sums each first disk's own row (its reactions) directly into its force and
-// torque. The second-index rows are added afterwards by gather_and_kick.
+// The contact kernel: one pass over the candidate pairs that evaluates the contact law, updates
+// the history and writes per-pair forces, torques and separations, plus chunk pair counts.
 #include "chunk_sums.hpp"
 #include "contact_law.hpp"
 #include "contacts.hpp"
@@ -25,14 +23,14 @@ struct PairForceKernel {
   Law law;
   PeriodicCell cell;
   double dt;
-  Vec2View s, v, v_pred, force;
-  ScalarView omega, d, m, inertia, torque;
-  IndexView first_offset, pj;
-  ScalarView f_t, gamma, f_n, torque_j, alpha;
-  Vec2View f_pair;
-  StateView state, row_state;
+  Vec2View s, v, v_pred;
+  ScalarView omega, d, m, inertia;
+  IndexView pi, pj;
+  ScalarView f_t, gamma, f_n, torque_i, torque_j, alpha;
+  Vec2View f_pair, r_pair;
+  StateView state;
   PartialsView partials;
-  int n_particles;
+  int n_pairs;
 
   KOKKOS_INLINE_FUNCTION void clear(int p) const {
     f_t(p) = 0.0;
@@ -40,93 +38,71 @@ struct PairForceKernel {
     f_n(p) = 0.0;
     f_pair(p, 0) = 0.0;
     f_pair(p, 1) = 0.0;
+    r_pair(p, 0) = 0.0;
+    r_pair(p, 1) = 0.0;
+    torque_i(p) = 0.0;
     torque_j(p) = 0.0;
     state(p) = kNoInteraction;
   }
 
-  // Pair sums run over chunks of first disks in pair order: they do not depend on which
-  // non-interacting pairs the Verlet list happens to hold (those add nothing), so a restart that
-  // rebuilds the list at another step gives the same bits.
   KOKKOS_INLINE_FUNCTION void operator()(int chunk) const {
-    double interacting = 0.0, touching = 0.0, wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
-    const int stop = dm::min(n_particles, (chunk + 1) * kChunk);
-    for (int i = chunk * kChunk; i < stop; ++i) {
-      const double sxi = s(i, 0), syi = s(i, 1), ri = 0.5 * d(i);
-      const double vxi = v(i, 0), vyi = v(i, 1), pxi = v_pred(i, 0), pyi = v_pred(i, 1);
-      const double wi = omega(i), mi = m(i), ii = inertia(i);
-      double fxi = 0.0, fyi = 0.0, ti = 0.0;
-      unsigned char row = kNoInteraction;
-      const int row_end = first_offset(i + 1);
-      for (int p = first_offset(i); p < row_end; ++p) {
-        const int j = pj(p);
-        double rx, ry;
-        cell.separation(sxi, syi, s(j, 0), s(j, 1), rx, ry);
-        const double rj = 0.5 * d(j);
-        const double reach = ri + rj + law.range();
-        const double r2 = rx * rx + ry * ry;
-        if (r2 >= reach * reach) {
-          clear(p);
-          continue;
-        }
-        const double dist = dm::sqrt(r2);
-        const double inv_dist = 1.0 / dist;
-        const double nx = rx * inv_dist, ny = ry * inv_dist;  // from i to j
-        const double tx = -ny, ty = nx;
-        const double h = dist - ri - rj;
-        double fn, ft = 0.0, ft_viscous = 0.0, g = 0.0, g_viscous = 0.0;
-        unsigned char st;
-        if (h >= 0.0) {  // distant attractive pair: normal force only, history dropped
-          fn = law.attraction(h);
-          st = kDistant;
-        } else {
-          double ux, uy;
-          cell.affine_velocity(rx, ry, ux, uy);
-          // Contact-point velocity of j relative to i over the step (half-step velocities).
-          const double vrx = v(j, 0) - vxi + ux, vry = v(j, 1) - vyi + uy;
-          const double wj = omega(j);
-          const double slip = (vrx * tx + vry * ty) - (wi * ri + wj * rj);
-          // Normal rate at the end of the step, for the dashpot.
-          const double h_rate = (v_pred(j, 0) - pxi + ux) * nx + (v_pred(j, 1) - pyi + uy) * ny;
-          const double fne = law.elastic(h);
-          fn = fne + law.attraction(h) + law.viscous(h, h_rate, alpha(p));
-          bool sliding, rolling_limit;
-          ft = law.tangential(f_t(p), slip * dt, fne, &sliding);
-          if (!sliding) ft_viscous = law.tangential_viscous(slip, mi, m(j));
-          g = law.rolling_moment(gamma(p), (wi - wj) * dt, fne, &rolling_limit);
-          if (Law::rolling && !rolling_limit) g_viscous = law.rolling_viscous(wi - wj, ii, inertia(j));
-          st = kContact | (sliding ? kSliding : 0) | (rolling_limit ? kRollingLimit : 0);
-          touching += 1.0;
-        }
-        interacting += 1.0;
-        f_t(p) = ft;  // the history holds the spring part only
-        ft += ft_viscous;
-        const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;  // on j from i
-        gamma(p) = g;
-        f_n(p) = fn;
-        f_pair(p, 0) = fx;
-        f_pair(p, 1) = fy;
-        torque_j(p) = -rj * ft - g - g_viscous;
-        state(p) = st;
-        fxi -= fx;
-        fyi -= fy;
-        ti += -ri * ft + g + g_viscous;
-        row |= st;
-        wxx += fx * rx;
-        wxy += fx * ry;
-        wyx += fy * rx;
-        wyy += fy * ry;
+    double interacting = 0.0, touching = 0.0;
+    const int end = dm::min(n_pairs, (chunk + 1) * kChunk);
+    for (int p = chunk * kChunk; p < end; ++p) {
+      const int i = pi(p), j = pj(p);
+      double rx, ry;
+      cell.separation(s(i, 0), s(i, 1), s(j, 0), s(j, 1), rx, ry);
+      const double ri = 0.5 * d(i), rj = 0.5 * d(j);
+      const double reach = ri + rj + law.range();
+      const double r2 = rx * rx + ry * ry;
+      if (r2 >= reach * reach) {
+        clear(p);
+        continue;
       }
-      force(i, 0) = fxi;
-      force(i, 1) = fyi;
-      torque(i) = ti;
-      row_state(i) = row;
+      const double dist = dm::sqrt(r2);
+      const double inv_dist = 1.0 / dist;
+      const double nx = rx * inv_dist, ny = ry * inv_dist;  // from i to j
+      const double tx = -ny, ty = nx;
+      const double h = dist - ri - rj;
+      double fn, ft = 0.0, ft_viscous = 0.0, g = 0.0, g_viscous = 0.0;
+      unsigned char st;
+      if (h >= 0.0) {  // distant attractive pair: normal force only, history dropped
+        fn = law.attraction(h);
+        st = kDistant;
+      } else {
+        double ux, uy;
+        cell.affine_velocity(rx, ry, ux, uy);
+        // Contact-point velocity of j relative to i over the step (half-step velocities).
+        const double vrx = v(j, 0) - v(i, 0) + ux, vry = v(j, 1) - v(i, 1) + uy;
+        const double slip = (vrx * tx + vry * ty) - (omega(i) * ri + omega(j) * rj);
+        // Normal rate at the end of the step, for the dashpot.
+        const double h_rate = (v_pred(j, 0) - v_pred(i, 0) + ux) * nx + (v_pred(j, 1) - v_pred(i, 1) + uy) * ny;
+        const double fne = law.elastic(h);
+        fn = fne + law.attraction(h) + law.viscous(h, h_rate, alpha(p));
+        bool sliding, rolling_limit;
+        ft = law.tangential(f_t(p), slip * dt, fne, &sliding);
+        if (!sliding) ft_viscous = law.tangential_viscous(slip, m(i), m(j));
+        g = law.rolling_moment(gamma(p), (omega(i) - omega(j)) * dt, fne, &rolling_limit);
+        if (Law::rolling && !rolling_limit) g_viscous = law.rolling_viscous(omega(i) - omega(j), inertia(i), inertia(j));
+        st = kContact | (sliding ? kSliding : 0) | (rolling_limit ? kRollingLimit : 0);
+        touching += 1.0;
+      }
+      interacting += 1.0;
+      f_t(p) = ft;  // the history holds the spring part only
+      ft += ft_viscous;
+      const double fx = fn * nx + ft * tx, fy = fn * ny + ft * ty;  // on j from i
+      gamma(p) = g;
+      f_n(p) = fn;
+      f_pair(p, 0) = fx;
+      f_pair(p, 1) = fy;
+      torque_i(p) = -ri * ft + g + g_viscous;
+      torque_j(p) = -rj * ft - g - g_viscous;
+      state(p) = st;
+      r_pair(p, 0) = rx;
+      r_pair(p, 1) = ry;
     }
     partials(chunk, kInteracting) = interacting;
     partials(chunk, kTouching) = touching;
-    partials(chunk, kVirialXX) = wxx;
-    partials(chunk, kVirialXY) = wxy;
-    partials(chunk, kVirialYX) = wyx;
-    partials(chunk, kVirialYY) = wyy;
   }
 };
 

@@ -47,4 +47,13 @@ if(NOT COHDEM_CUDA)
            $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" TIMEOUT 900)
   cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
+  add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
+           ${PROJECT_SOURCE_DIR})
+  # Short preparations and programs: minutes, so run once, with 2 threads.
+  add_executable(test_loading_program test_loading_program.cpp)
+  target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_host)
+  target_compile_options(test_loading_program PRIVATE ${COHDEM_WARNINGS})
+  target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME test_loading_program COMMAND test_loading_program)
+  set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800)
 endif()

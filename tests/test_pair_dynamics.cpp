@@ -1,9 +1,11 @@
 // Two-disk dynamics against analytic results of the contact law (SPEC section 3).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "disk_setup.hpp"
+#include "kernels/integrator.hpp"
 
 namespace cohdem::test {
 namespace {
@@ -88,6 +90,65 @@ TEST(ContactLaw, IsolatedPairRelaxesToEquilibriumOverlap) {
   EXPECT_NEAR(-h, p.f0 / p.k_n, 1e-4 * p.f0 / p.k_n);
   const StepTotals t = core.evaluate(cell);
   EXPECT_LT(t.max_force, 1e-9);
+}
+
+// Undamped (no dashpot: e_N = 1), an isolated cohesive pair oscillates about h0 for ever; local
+// damping brings it to rest at the same overlap h0 = F0 / K_N: it changes no equilibrium.
+TEST(LocalDamping, BringsAnUndampedPairToRestAtTheSameEquilibrium) {
+  ContactParams p;
+  p.zeta = 0.0;
+  auto residual_speed = [&](double lambda, double* overlap) {
+    DemCore core(p, neighbors_for(p));
+    core.set_local_damping(lambda);
+    const PeriodicCell cell = square_cell(10.0);
+    place(core, {{4.0, 5.0, 1.0, 1.0}, {4.9 + 0.5e-3, 5.0, 0.8, 0.64}}, cell);
+    core.evaluate(cell);
+    const double dt = 0.05 * std::sqrt(0.64 / p.k_n);
+    for (int k = 0; k < 20000; ++k) core.step(dt, cell, cell);
+    double rx, ry;
+    separation(core, cell, rx, ry);
+    *overlap = 0.9 - std::hypot(rx, ry);
+    const ParticleSnapshot s = copy_to_host(core.particles());
+    return std::abs(s.vx[1] - s.vx[0]);
+  };
+  double h_free, h_damped;
+  const double v_free = residual_speed(0.0, &h_free), v_damped = residual_speed(0.3, &h_damped);
+  EXPECT_GT(v_free, 1e-4);            // still oscillating
+  EXPECT_LT(v_damped, 1e-6 * v_free);  // at rest
+  EXPECT_NEAR(h_damped, p.f0 / p.k_n, 1e-6 * p.f0 / p.k_n);
+}
+
+// Local damping alone would give a compressed chain of unequal disks a net momentum (each disk's
+// force is cut by its own |f|); the drift is removed every step, so the total stays zero.
+TEST(LocalDamping, KeepsTheTotalMomentumZero) {
+  ContactParams p;
+  DemCore core(p, neighbors_for(p));
+  core.set_local_damping(0.5);
+  const PeriodicCell cell = square_cell(10.0);
+  place(core, {{3.0, 5.0, 1.0, 1.0}, {3.9, 5.02, 0.8, 0.64}, {4.55, 5.0, 0.5, 0.25}}, cell);
+  core.evaluate(cell);
+  const double dt = 0.05 * std::sqrt(0.25 / p.k_n);
+  double speed = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    core.step(dt, cell, cell);
+    const ParticleSnapshot s = copy_to_host(core.particles());
+    double px = 0.0, py = 0.0;
+    for (int q = 0; q < 3; ++q) {
+      px += s.mass[q] * s.vx[q];
+      py += s.mass[q] * s.vy[q];
+      speed = std::max(speed, std::hypot(s.vx[q], s.vy[q]));
+    }
+    ASSERT_LT(std::hypot(px, py), 1e-12) << "step " << k;
+  }
+  EXPECT_GT(speed, 1e-3);  // the disks did move
+}
+
+TEST(LocalDamping, ReducesADrivingForceAndStrengthensABrakingOne) {
+  EXPECT_DOUBLE_EQ(locally_damped(2.0, 1.0, 0.3), 1.4);
+  EXPECT_DOUBLE_EQ(locally_damped(-2.0, 1.0, 0.3), -2.6);
+  EXPECT_DOUBLE_EQ(locally_damped(-2.0, -1.0, 0.3), -1.4);
+  EXPECT_DOUBLE_EQ(locally_damped(2.0, 0.0, 0.3), 2.0);
+  EXPECT_DOUBLE_EQ(locally_damped(2.0, 1.0, 0.0), 2.0);
 }
 
 }  // namespace

@@ -46,7 +46,12 @@ TEST(Scene, ShippedDefaultScene) {
   EXPECT_DOUBLE_EQ(s.material.k_r, 10.0);           // default 1e-4 K_N a^2
   EXPECT_DOUBLE_EQ(s.program.pressure, 0.01);       // P = P* F0 / a
   EXPECT_TRUE(s.program.stop_on_failure);
-  EXPECT_EQ(s.output.file, "out/default.h5");
+  EXPECT_EQ(s.output.directory, "out/default");
+  ASSERT_EQ(s.sample.types.size(), 1u);
+  EXPECT_EQ(s.sample.types[0], SampleType::type2);
+  EXPECT_DOUBLE_EQ(s.sample.v0, 9.5);
+  EXPECT_DOUBLE_EQ(s.program.max_pressure, 13.33);
+  EXPECT_TRUE(s.program.decompress);
   EXPECT_DOUBLE_EQ(s.inertial_time(), 1.0);
   EXPECT_DOUBLE_EQ(s.force_scale(), 1.0);
 }
@@ -58,7 +63,9 @@ TEST(Scene, ShippedCohesionlessScene) {
   EXPECT_DOUBLE_EQ(s.program.pressure, 10.0);  // 1e-4 K_N
   EXPECT_DOUBLE_EQ(s.inertial_time(), std::sqrt(1.0 / 10.0));
   EXPECT_DOUBLE_EQ(s.force_scale(), 10.0);     // P a > F0 = 0
-  EXPECT_EQ(s.output.file, "out/cohesionless_small.h5");
+  EXPECT_EQ(s.output.directory, "out/cohesionless_small");
+  ASSERT_EQ(s.sample.types.size(), 1u);
+  EXPECT_EQ(s.sample.types[0], SampleType::cohesionless);  // the only preparation without adhesion
 }
 
 TEST(Scene, DefaultsApplied) {
@@ -76,7 +83,9 @@ TEST(Scene, DefaultsApplied) {
   EXPECT_EQ(s.numerics.dt_fraction, d.numerics.dt_fraction);
   EXPECT_EQ(s.numerics.check_every, d.numerics.check_every);
   EXPECT_EQ(s.equilibrium.kinetic, d.equilibrium.kinetic);
-  EXPECT_EQ(s.output.file, d.output.file);
+  EXPECT_EQ(s.output.directory, d.output.directory);
+  EXPECT_EQ(s.program.max_pressure, s.program.pressure);  // a single state unless a top is given
+  EXPECT_EQ(s.sample.samples, 1);
   EXPECT_EQ(s.program.max_time, d.program.max_time);
 }
 
@@ -217,7 +226,30 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"NTooSmall", "[sample]\nN = 1\n" + P, {"sample.N = 1", "[2, 100000000]"}},
         BadInput{"NTooLarge", "[sample]\nN = 200000000\n" + P, {"sample.N = 200000000", "[2,"}},
         BadInput{"SampleType", "[sample]\ntype = \"grid\"\n" + P,
-                 {"sample.type = \"grid\"", "\"random\""}},
+                 {"sample.type = \"grid\"", "\"type1\" | \"type2\" | \"cohesionless\""}},
+        BadInput{"SampleTypeNotAString", "[sample]\ntype = 3\n" + P, {"sample.type", "a string or an array"}},
+        BadInput{"CohesionlessTypeWithAdhesion", "[sample]\ntype = \"cohesionless\"\n" + P,
+                 {"sample.type = \"cohesionless\" needs material.F0 = 0"}},
+        BadInput{"Type2WithoutAdhesion", "[material]\nF0 = 0\n[sample]\ntype = \"type2\"\n[program]\nP_over_KN = 1e-4\n",
+                 {"sample.type = \"type2\" needs adhesion"}},
+        BadInput{"ZeroSamples", "[sample]\nsamples = 0\n" + P, {"sample.samples = 0", "[1,"}},
+        BadInput{"NegativeSweeps", "[sample]\nmc_sweeps = -1\n" + P, {"sample.mc_sweeps = -1", "[0,"}},
+        BadInput{"ZeroV0", "[sample]\nV0_over_Vstar = 0\n" + P, {"sample.V0_over_Vstar = 0", "(0, inf)"}},
+        BadInput{"TopBelowStart", "[program]\nP_star = 0.1\nP_star_max = 0.01\n",
+                 {"program.P_star_max = 0.01", "[program.P_star = 0.1, inf)"}},
+        BadInput{"TopInAnotherUnit", "[program]\nP_star = 0.1\nP_max = 1\n",
+                 {"program.P_max does not match the unit of program.P_star"}},
+        BadInput{"CycleOutsideTheProgram", "[program]\nP_star = 0.01\nP_star_max = 1\ncycles = [2]\n",
+                 {"program.cycles = 2", "(0.01, 1)"}},
+        BadInput{"CyclesNotNumbers", "[program]\nP_star = 0.01\nP_star_max = 1\ncycles = [\"a\"]\n",
+                 {"program.cycles", "array of finite numbers"}},
+        BadInput{"ZeroStepsPerDecade", "[program]\nP_star = 0.01\nsteps_per_decade = 0\n",
+                 {"program.steps_per_decade = 0", "[1,"}},
+        BadInput{"DecompressNotABoolean", "[program]\nP_star = 0.01\ndecompress = 1\n",
+                 {"program.decompress", "a boolean"}},
+        BadInput{"LocalDampingOne", "[numerics]\nlocal_damping = 1\n" + P, {"numerics.local_damping = 1", "[0, 1)"}},
+        BadInput{"StepwiseFromZero", "[program]\nP_star = 0\nP_star_max = 1\n",
+                 {"program.P_star = 0 cannot start a stepwise compression"}},
         BadInput{"PhiTooLarge", "[sample]\nphi = 0.6\n" + P,
                  {"sample.phi = 0.6", "(0, 0.5]", "random sequential insertion"}},
         BadInput{"PhiAboveHexagonal", "[sample]\nphi = 0.95\n" + P,
@@ -260,7 +292,8 @@ INSTANTIATE_TEST_SUITE_P(
                  {"equilibrium.stress = -1e-05", "(0, inf)"}},
         BadInput{"ZeroKineticTolerance", "[equilibrium]\nkinetic = 0\n" + P,
                  {"equilibrium.kinetic = 0", "(0, inf)"}},
-        BadInput{"EmptyOutputFile", "[output]\nfile = \"\"\n" + P, {"output.file", "non-empty"}},
+        BadInput{"EmptyOutputDirectory", "[output]\ndirectory = \"\"\n" + P, {"output.directory", "non-empty"}},
+        BadInput{"OldOutputFileKey", "[output]\nfile = \"x.h5\"\n" + P, {"unknown key 'output.file'", "directory"}},
         BadInput{"ZeroTimeseriesEvery", "[output]\ntimeseries_every = 0\n" + P,
                  {"output.timeseries_every = 0", "[1,"}},
         BadInput{"NegativeProgressSeconds", "[output]\nprogress_seconds = -1\n" + P,

@@ -1,0 +1,192 @@
+#include "host/sample_run.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "host/preparation.hpp"
+#include "host/run_file.hpp"
+#include "host/simulation.hpp"
+
+namespace cohdem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double zero_force(const Scene& scene, double pressure) {
+  return scene.equilibrium.force * std::max(scene.material.f0, pressure * scene.grains.d_max);
+}
+
+StateRecord make_record(const Scene& scene, const Stage& stage, int index, SystemState state) {
+  StateRecord r;
+  r.label = stage.label;
+  r.stage = index;
+  r.summary = summarize(state, zero_force(scene, state.pressure));
+  r.state = std::move(state);
+  return r;
+}
+
+// Fixed cell, Maxwell velocities, until every disk belongs to one cluster (checked every T0/2).
+StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemState start, std::uint64_t seed,
+                      const std::function<void(StageProgress&)>& report, double progress_seconds,
+                      std::vector<TimeSeriesRow>& rows) {
+  const auto t0 = Clock::now();
+  const double v_star = std::sqrt(scene.material.f0 * scene.material.d0 / scene.grains.mass_max);
+  maxwell_velocities(start.particles, scene.sample.v0 * v_star, seed);
+  Simulation sim(scene, start, /*has_forces=*/false);
+  const double unit = scene.inertial_time();
+  const long long chunk = std::max<long long>(1, (long long)std::ceil(0.5 * unit / sim.dt()));
+  const double budget = scene.sample.aggregation_time * unit;
+  const double t_start = sim.time();
+  int clusters = cluster_count(sim.size(), sim.snapshot().contacts);
+  auto last = Clock::now();
+  while (clusters > 1 && sim.time() - t_start < budget) {
+    for (long long k = 0; k < chunk; ++k) sim.step();
+    clusters = cluster_count(sim.size(), sim.snapshot().contacts);
+    if (report && seconds_since(last) >= progress_seconds) {
+      last = Clock::now();
+      StageProgress p;
+      p.time = (sim.time() - t_start) / unit;
+      p.phi = sim.solid_fraction();
+      p.kinetic_per_grain = (sim.totals().kinetic_translation + sim.totals().kinetic_rotation) / sim.size();
+      p.max_force = sim.totals().max_force;
+      p.clusters = clusters;
+      p.elapsed = seconds_since(t0);
+      p.eta = p.elapsed / std::max(1e-12, sim.time() - t_start) * (budget - (sim.time() - t_start));
+      report(p);
+    }
+  }
+  StateRecord r = make_record(scene, stage, index, sim.snapshot());
+  r.equilibrated = clusters == 1;
+  r.stage_time = sim.time() - t_start;
+  r.wall_seconds = seconds_since(t0);
+  rows = sim.take_timeseries();
+  return r;
+}
+
+StateRecord relax(const Scene& scene, const Stage& stage, int index, const SystemState& start, bool has_forces,
+                  const std::function<void(StageProgress&)>& report, double progress_seconds,
+                  std::vector<TimeSeriesRow>& rows) {
+  SystemState s = start;
+  s.pressure = stage.pressure;
+  Simulation sim(scene, s, has_forces);
+  sim.set_cell_control(stress_control_for(scene, stage.pressure));
+  sim.set_local_damping(scene.numerics.local_damping);
+  const double unit = scene.inertial_time_at(stage.pressure);
+  const double t_start = sim.time();
+  const RelaxResult res = sim.relax(
+      criterion_for(scene, stage.pressure, true), scene.program.max_time * unit, scene.numerics.check_every,
+      [&](const Progress& pr) {
+        if (!report) return;
+        StageProgress p;
+        p.time = (pr.time - t_start) / unit;
+        p.pressure = pr.pressure;
+        p.phi = pr.phi;
+        p.kinetic_per_grain = pr.kinetic_per_grain;
+        p.max_force = pr.max_force;
+        p.elapsed = pr.elapsed_wall;
+        p.eta = pr.eta_wall;
+        report(p);
+      },
+      progress_seconds);
+  StateRecord r = make_record(scene, stage, index, sim.snapshot());
+  const EquilibriumCheck& c = res.last_check;
+  r.equilibrated = res.equilibrated;
+  r.criteria = {c.force, c.moment, c.stress, c.kinetic};
+  r.stage_time = res.simulated_time;
+  r.wall_seconds = res.wall_seconds;
+  rows = sim.take_timeseries();
+  return r;
+}
+
+}  // namespace
+
+std::string sample_file(const Scene& scene, const SampleId& id) {
+  return (std::filesystem::path(scene.output.directory) /
+          fmt::format("{}_s{}.h5", sample_type_name(id.type), id.seed))
+      .string();
+}
+
+SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCallbacks& cb) {
+  const std::vector<Stage> plan = sample_plan(scene, id.type);
+  const std::string path = sample_file(scene, id);
+  SampleOutcome out;
+  SystemState state;
+  int next = 0;
+  if (std::filesystem::exists(path)) {
+    if (RunFile::scene_text(path) != scene.text)
+      throw std::runtime_error(path + " was written by another scene; choose another output.directory");
+    out.states = RunFile::state_count(path);
+    if (out.states > 0) {
+      StateRecord last = RunFile::read_state(path, out.states - 1);
+      if (last.stage < 0 || last.stage >= int(plan.size()) || last.stage != out.states - 1)
+        throw std::runtime_error(fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
+                                             "does not have at that place",
+                                             path, out.states - 1, last.stage, plan.size()));
+      if (!last.equilibrated && plan[last.stage].kind != Stage::Kind::fluid && scene.program.stop_on_failure) {
+        out.failed = true;
+        out.message = fmt::format("stopped at state {} ({}), which missed its goal; raise the budget in a new "
+                                  "scene or set program.on_failure = \"continue\"",
+                                  last.stage, last.label);
+        return out;
+      }
+      out.resumed_from = out.states - 1;
+      next = last.stage + 1;
+      state = std::move(last.state);
+    }
+  } else {
+    std::filesystem::create_directories(scene.output.directory);
+    RunFile::create(path, scene.text);
+  }
+  for (int k = next; k < int(plan.size()); ++k) {
+    const Stage& stage = plan[k];
+    const auto report = [&](StageProgress& p) {
+      p.stage = k;
+      p.stages = int(plan.size());
+      p.info = &stage;
+      if (cb.progress) cb.progress(p);
+    };
+    // The state after the fluid has no forces yet; every later one carries them.
+    const bool has_forces = k >= 2;
+    std::vector<TimeSeriesRow> rows;
+    StateRecord rec;
+    switch (stage.kind) {
+      case Stage::Kind::fluid: {
+        const auto t0 = Clock::now();
+        rec = make_record(scene, stage, k,
+                          hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed,
+                                          scene.sample.mc_sweeps));
+        rec.equilibrated = true;
+        rec.wall_seconds = seconds_since(t0);
+        break;
+      }
+      case Stage::Kind::aggregate:
+        rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, rows);
+        break;
+      case Stage::Kind::relax:
+        rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, rows);
+        break;
+    }
+    (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
+    const auto written = Clock::now();
+    RunFile::append(path, rec, rows);
+    out.output_seconds += seconds_since(written);
+    out.states = k + 1;
+    if (cb.stage_done) cb.stage_done(stage, rec);
+    if (!rec.equilibrated && scene.program.stop_on_failure) {
+      out.failed = true;
+      out.message = fmt::format("state {} ({}) missed its goal within its budget", k, stage.label);
+      return out;
+    }
+    state = std::move(rec.state);
+  }
+  out.complete = true;
+  return out;
+}
+
+}  // namespace cohdem

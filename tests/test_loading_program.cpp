@@ -1,0 +1,219 @@
+// Sample preparation and loading programs (SPEC section 6): the plan of stages, the hard-disk
+// fluid, Maxwell velocities, cluster counting, and short runs of each preparation and program.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "host/loading_program.hpp"
+#include "host/preparation.hpp"
+#include "host/run_file.hpp"
+#include "host/sample_run.hpp"
+#include "kernels/periodic_cell.hpp"
+
+namespace cohdem {
+namespace {
+
+Scene scene_of(const std::string& text) { return parse_scene(text, "test.toml"); }
+
+TEST(Plan, DefaultProgramHas25StepsUpAndTheSameDown) {
+  const Scene s = load_scene(std::string(COHDEM_SOURCE_DIR) + "/scenes/default.toml");
+  const std::vector<Stage> plan = sample_plan(s, SampleType::type2);
+  ASSERT_EQ(plan[0].kind, Stage::Kind::fluid);
+  ASSERT_EQ(plan[1].kind, Stage::Kind::aggregate);
+  ASSERT_EQ(plan[2].pressure, 0.0);  // equilibrium under P* = 0 first
+  const int first = first_program_stage(plan);
+  ASSERT_EQ(first, 3);
+  EXPECT_DOUBLE_EQ(plan[first].pressure, 0.01);
+  int up = 0, down = 0;
+  for (int k = first + 1; k < int(plan.size()); ++k) {
+    const double ratio = plan[k].pressure / plan[k - 1].pressure;
+    if (plan[k].branch == "compression") {
+      ++up;
+      EXPECT_NEAR(ratio, std::pow(10.0, 0.125), 1e-12);
+    } else {
+      ASSERT_EQ(plan[k].branch, "decompression");
+      ++down;
+      EXPECT_NEAR(ratio, std::pow(10.0, -0.125), 1e-12);
+      EXPECT_DOUBLE_EQ(plan[k].pressure, plan[2 * (first + up) - k].pressure);  // the same steps reversed
+    }
+  }
+  EXPECT_EQ(up, 25);
+  EXPECT_EQ(down, 25);
+  EXPECT_NEAR(plan[first + up].pressure, 13.33, 0.01);
+  EXPECT_DOUBLE_EQ(plan.back().pressure, 0.01);
+}
+
+TEST(Plan, CycleUnloadsToTheStartAndReloadsPastThePreviousMaximum) {
+  const Scene s = scene_of("[program]\nP_star = 0.01\nP_star_max = 1\nsteps_per_decade = 1\ncycles = [0.1]\n");
+  const std::vector<Stage> plan = sample_plan(s, SampleType::type1);
+  std::vector<std::string> labels;
+  for (const Stage& st : plan) labels.push_back(st.label);
+  const std::vector<std::string> expected = {"hard-disk fluid",     "compression P*=0.01", "compression P*=0.1",
+                                             "unload P*=0.01",      "reload P*=0.1",       "compression P*=1"};
+  EXPECT_EQ(labels, expected);
+}
+
+TEST(Plan, CohesionlessCycleGoesUpAndBack) {
+  const Scene s = load_scene(std::string(COHDEM_SOURCE_DIR) + "/scenes/cohesionless_cycle.toml");
+  const std::vector<Stage> plan = sample_plan(s, SampleType::cohesionless);
+  const int first = first_program_stage(plan);
+  EXPECT_DOUBLE_EQ(plan[first].pressure / s.material.k_n, 1e-5);
+  double top = 0;
+  for (const Stage& st : plan) top = std::max(top, st.pressure);
+  EXPECT_NEAR(top / s.material.k_n, 1.33e-3, 0.01e-3);
+  EXPECT_DOUBLE_EQ(plan.back().pressure, plan[first].pressure);
+}
+
+TEST(Preparation, HardDiskFluidHasNoOverlapAndIsNotTheRsaStructure) {
+  GrainsSpec g;
+  const SystemState rsa = hard_disk_fluid(g, 300, 0.36, 7, 0);
+  const SystemState fluid = hard_disk_fluid(g, 300, 0.36, 7, 50);
+  const SystemState again = hard_disk_fluid(g, 300, 0.36, 7, 50);
+  const ParticleSnapshot& p = fluid.particles;
+  double area = 0;
+  for (double d : p.diameter) area += M_PI * d * d / 4;
+  EXPECT_NEAR(area / (fluid.cell.length[0] * fluid.cell.length[1]), 0.36, 1e-12);
+  const double side = fluid.cell.length[0];
+  for (int a = 0; a < p.size(); ++a) {
+    for (int b = a + 1; b < p.size(); ++b) {
+      const double dx = side * PeriodicCell::wrap_reduced(p.sx[b] - p.sx[a]);
+      const double dy = side * PeriodicCell::wrap_reduced(p.sy[b] - p.sy[a]);
+      ASSERT_GE(std::hypot(dx, dy), 0.5 * (p.diameter[a] + p.diameter[b])) << a << " " << b;
+    }
+  }
+  // Sweeps move the disks by several diameters' worth in total; the same seed gives the same fluid.
+  std::vector<double> da = rsa.particles.diameter, db = p.diameter;
+  std::sort(da.begin(), da.end());
+  std::sort(db.begin(), db.end());
+  EXPECT_EQ(da, db);  // the same disks
+  EXPECT_NE(rsa.particles.sx, p.sx);
+  EXPECT_EQ(p.sx, again.particles.sx);
+  EXPECT_EQ(p.sy, again.particles.sy);
+}
+
+TEST(Preparation, RefusesASolidFractionRandomAdditionCannotReach) {
+  EXPECT_THROW(hard_disk_fluid(GrainsSpec{}, 200, 0.8, 1, 0), std::runtime_error);
+}
+
+TEST(Preparation, MaxwellVelocitiesHaveZeroMomentumAndTheMeanSquare) {
+  SystemState st = hard_disk_fluid(GrainsSpec{}, 500, 0.3, 3, 0);
+  maxwell_velocities(st.particles, 0.3, 3);
+  const ParticleSnapshot& p = st.particles;
+  double px = 0, py = 0, v2 = 0, m = 0;
+  for (int k = 0; k < p.size(); ++k) {
+    px += p.mass[k] * p.vx[k];
+    py += p.mass[k] * p.vy[k];
+    v2 += p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k];
+    m += p.mass[k];
+  }
+  EXPECT_NEAR(px / m, 0.0, 1e-14);
+  EXPECT_NEAR(py / m, 0.0, 1e-14);
+  EXPECT_NEAR(v2 / p.size(), 0.09, 1e-12);
+}
+
+TEST(Preparation, ClusterCountUnionsThroughPairs) {
+  ContactSnapshot c;
+  c.i = {0, 1, 3};
+  c.j = {1, 2, 4};
+  EXPECT_EQ(cluster_count(6, c), 3);  // {0,1,2}, {3,4}, {5}
+  c.i.push_back(2);
+  c.j.push_back(5);
+  c.i.push_back(4);
+  c.j.push_back(5);
+  EXPECT_EQ(cluster_count(6, c), 1);
+  EXPECT_EQ(cluster_count(4, ContactSnapshot{}), 4);
+}
+
+TEST(Summary, CoordinationSplitBySign) {
+  SystemState st;
+  st.particles.resize(4);
+  st.particles.diameter = {1, 1, 1, 1};
+  st.cell.length[0] = st.cell.length[1] = 4;
+  st.contacts.i = {0, 0, 1, 2};
+  st.contacts.j = {1, 2, 3, 3};
+  st.contacts.state = {kContact, kContact, kDistant, kContact};
+  st.contacts.normal_force = {0.5, -0.2, -0.1, 1e-9};
+  const StateSummary s = summarize(st, 1e-6);
+  EXPECT_DOUBLE_EQ(s.phi, M_PI / 16);
+  EXPECT_DOUBLE_EQ(s.z, 2.0);
+  EXPECT_DOUBLE_EQ(s.z_plus, 0.5);
+  EXPECT_DOUBLE_EQ(s.z_minus, 1.0);
+  EXPECT_DOUBLE_EQ(s.z_zero, 0.5);
+  EXPECT_EQ(s.distant, 1);
+}
+
+// Short runs: every relaxation state saved meets the criteria, Phi grows along the compression.
+class ShortRuns : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("cohdem_program_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::vector<StateRecord> run(const std::string& text, SampleType type) {
+    Scene s = scene_of(text + "[output]\nprogress_seconds = 1e9\n");
+    s.output.directory = dir_.string();
+    const SampleOutcome out = run_sample(s, SampleId{type, 1}, {});
+    EXPECT_TRUE(out.complete) << out.message;
+    std::vector<StateRecord> states;
+    const std::string path = sample_file(s, SampleId{type, 1});
+    for (int k = 0; k < RunFile::state_count(path); ++k) states.push_back(RunFile::read_state(path, k));
+    for (const StateRecord& r : states) {
+      EXPECT_TRUE(r.equilibrated) << r.label;
+      if (r.stage >= 2 || (type != SampleType::type2 && r.stage == 1)) {
+        EXPECT_TRUE(r.criteria.all()) << r.label;
+      }
+    }
+    return states;
+  }
+  std::filesystem::path dir_;
+};
+
+constexpr const char* kCohesive =
+    "[material]\nmu_R = 0.005\ntangential_damping = 0.3\nrolling_damping = 0.3\n"
+    "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n[sample]\nN = 200\nmc_sweeps = 20\n";
+
+TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity) {
+  const auto states = run(std::string(kCohesive) +
+                              "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
+                          SampleType::type2);
+  ASSERT_EQ(states.size(), 8u);  // fluid, aggregated, P*=0, 0.01, 0.0316, 0.1, 0.0316, 0.01
+  EXPECT_EQ(cluster_count(200, states[1].state.contacts), 1);
+  double top = 0;
+  top = states[3].summary.phi;
+  for (size_t k = 4; k <= 5; ++k) {
+    EXPECT_GE(states[k].summary.phi, states[k - 1].summary.phi - 1e-4) << states[k].label;
+    top = std::max(top, states[k].summary.phi);
+  }
+  for (size_t k = 6; k < states.size(); ++k)
+    EXPECT_GT(states[k].summary.phi, 0.99 * top) << states[k].label;  // cohesive: little swelling
+}
+
+TEST_F(ShortRuns, Type1CompressesFromTheFluidAtRest) {
+  const auto states =
+      run(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n",
+          SampleType::type1);
+  ASSERT_EQ(states.size(), 3u);
+  EXPECT_GT(states[2].summary.phi, states[1].summary.phi);
+  EXPECT_GT(states[1].summary.phi, 0.36);
+}
+
+TEST_F(ShortRuns, CohesionlessCycleIsNearlyReversible) {
+  const auto states = run(
+      "[material]\nF0 = 0\ntangential_damping = 0.3\n[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n"
+      "[sample]\nN = 200\nmc_sweeps = 20\n"
+      "[program]\nP_over_KN = 1e-5\nP_over_KN_max = 1e-4\nsteps_per_decade = 2\ndecompress = true\n",
+      SampleType::cohesionless);
+  ASSERT_EQ(states.size(), 6u);  // fluid, 1e-5, 3.16e-5, 1e-4, 3.16e-5, 1e-5
+  EXPECT_GT(states[3].summary.phi, states[1].summary.phi);
+  EXPECT_NEAR(states[5].summary.phi, states[1].summary.phi, 0.01);
+  EXPECT_NEAR(states[4].summary.phi, states[2].summary.phi, 0.01);
+}
+
+}  // namespace
+}  // namespace cohdem
