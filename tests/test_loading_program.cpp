@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "host/campaign.hpp"
 #include "host/loading_program.hpp"
 #include "host/preparation.hpp"
 #include "host/run_file.hpp"
@@ -213,6 +214,66 @@ TEST_F(ShortRuns, CohesionlessCycleIsNearlyReversible) {
   EXPECT_GT(states[3].summary.phi, states[1].summary.phi);
   EXPECT_NEAR(states[5].summary.phi, states[1].summary.phi, 0.01);
   EXPECT_NEAR(states[4].summary.phi, states[2].summary.phi, 0.01);
+}
+
+// A state that misses equilibrium within its budget is saved marked as such; the sample stops
+// there (and a rerun does not go on from it) or goes on, as the scene says.
+TEST_F(ShortRuns, AStateOutOfBudgetIsMarkedAndStopsOrContinuesAsTheSceneSays) {
+  for (const char* policy : {"stop", "continue"}) {
+    std::filesystem::remove_all(dir_);
+    Scene s = scene_of(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
+                       "max_time = 0.05\non_failure = \"" + policy + "\"\n[output]\nprogress_seconds = 1e9\n");
+    s.sample.n = 100;
+    s.output.directory = dir_.string();
+    const SampleId id{SampleType::type1, 1};
+    const SampleOutcome out = run_sample(s, id, {});
+    const std::string path = sample_file(s, id);
+    const StateRecord first = RunFile::read_state(path, 1);
+    EXPECT_FALSE(first.equilibrated) << policy;
+    EXPECT_FALSE(first.criteria.all()) << policy;
+    if (std::string(policy) == "stop") {
+      EXPECT_TRUE(out.failed);
+      EXPECT_FALSE(out.complete);
+      EXPECT_EQ(RunFile::state_count(path), 2);
+      const SampleOutcome again = run_sample(s, id, {});  // resuming does not accept it either
+      EXPECT_TRUE(again.failed);
+      EXPECT_NE(again.message.find("missed its goal"), std::string::npos) << again.message;
+      EXPECT_EQ(RunFile::state_count(path), 2);
+    } else {
+      EXPECT_TRUE(out.complete);
+      EXPECT_EQ(RunFile::state_count(path), 3);
+    }
+  }
+}
+
+TEST_F(ShortRuns, CampaignAveragesEachStateOverTheSamples) {
+  Scene s = scene_of(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n"
+                     "[output]\nprogress_seconds = 1e9\n");
+  s.sample.n = 100;
+  s.sample.samples = 2;
+  s.sample.seed = 5;
+  s.output.directory = dir_.string();
+  const std::vector<SampleId> ids = campaign_samples(s);
+  ASSERT_EQ(ids.size(), 2u);
+  EXPECT_EQ(ids[1].seed, 6u);
+  std::vector<std::vector<double>> phi(2);
+  for (int q = 0; q < 2; ++q) {
+    ASSERT_TRUE(run_sample(s, ids[q], {}).complete);
+    const std::string path = sample_file(s, ids[q]);
+    for (int k = 1; k < RunFile::state_count(path); ++k) phi[q].push_back(RunFile::read_state(path, k).summary.phi);
+  }
+  const std::vector<CampaignRow> rows = campaign_rows(s);
+  ASSERT_EQ(rows.size(), 2u);  // P* = 0.01 and 0.0316
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k].samples, 2);
+    EXPECT_EQ(rows[k].equilibrated, 2);
+    EXPECT_NEAR(rows[k].phi_mean, 0.5 * (phi[0][k] + phi[1][k]), 1e-15);
+    EXPECT_NEAR(rows[k].phi_std, std::abs(phi[0][k] - phi[1][k]) / std::sqrt(2.0), 1e-15);
+  }
+  EXPECT_NE(phi[0][0], phi[1][0]);  // different seeds, different samples
+  const std::string csv = write_campaign_summary(s, rows);
+  EXPECT_TRUE(std::filesystem::exists(csv));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "campaign.h5"));
 }
 
 }  // namespace

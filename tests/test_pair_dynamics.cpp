@@ -41,6 +41,15 @@ TEST_P(Restitution, BinaryCollisionWithoutAdhesionMatchesEn) {
 
 INSTANTIATE_TEST_SUITE_P(ContactLaw, Restitution, ::testing::Values(0.015, 0.3, 0.9));
 
+// The shipped scenes run at dt_fraction = 0.1 (dt / sqrt(m_min / K_N), docs/NUMERICS.md): for
+// the lightest pair the restitution of the default e_N = 0.015 is then 0.0161, 7.6% high; the
+// bound below keeps that figure from growing unnoticed.
+TEST(ContactLaw, RestitutionAtTheShippedScenesTimeStep) {
+  const double e = 0.015, measured = measured_restitution(e, 0.1);
+  EXPECT_NEAR(measured, e, 0.1 * e) << "e_N = " << e << ", measured " << measured;
+  EXPECT_GT(measured, e);  // velocity Verlet feeds the dashpot a lagging rate: too little damping
+}
+
 TEST(ContactLaw, RestitutionErrorShrinksWithTimeStep) {
   const double e = 0.015;
   const double coarse = std::abs(measured_restitution(e, 0.05) - e);
