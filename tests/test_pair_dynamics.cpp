@@ -85,18 +85,23 @@ TEST(ContactLaw, SeparationThresholdIsSqrt2VStar) {
   EXPECT_FALSE(separates(0.98 * std::sqrt(2.0) * v_star));
 }
 
+// Disks of diameters 1 and 0.8 overlapping by 5e-4, left to move for `steps` steps; returns the
+// overlap at the end.
+double relaxed_pair_overlap(DemCore& core, const PeriodicCell& cell, int steps) {
+  place(core, {{4.0, 5.0, 1.0, 1.0}, {4.9 + 0.5e-3, 5.0, 0.8, 0.64}}, cell);
+  core.evaluate(cell);
+  const double dt = 0.05 * std::sqrt(0.64 / core.params().k_n);
+  for (int k = 0; k < steps; ++k) core.step(dt, cell, cell);
+  double rx, ry;
+  separation(core, cell, rx, ry);
+  return 0.9 - std::hypot(rx, ry);
+}
+
 TEST(ContactLaw, IsolatedPairRelaxesToEquilibriumOverlap) {
   ContactParams p;  // F0 = 1, K_N = 1e5: h0 = 1e-5
   DemCore core(p, neighbors_for(p));
   const PeriodicCell cell = square_cell(10.0);
-  place(core, {{4.0, 5.0, 1.0, 1.0}, {4.9 + 0.5e-3, 5.0, 0.8, 0.64}}, cell);
-  core.evaluate(cell);
-  const double dt = 0.05 * std::sqrt(0.64 / p.k_n);
-  for (int k = 0; k < 200000; ++k) core.step(dt, cell, cell);
-  double rx, ry;
-  separation(core, cell, rx, ry);
-  const double h = std::hypot(rx, ry) - 0.9;
-  EXPECT_NEAR(-h, p.f0 / p.k_n, 1e-4 * p.f0 / p.k_n);
+  EXPECT_NEAR(relaxed_pair_overlap(core, cell, 200000), p.f0 / p.k_n, 1e-4 * p.f0 / p.k_n);
   const StepTotals t = core.evaluate(cell);
   EXPECT_LT(t.max_force, 1e-9);
 }
@@ -109,14 +114,7 @@ TEST(LocalDamping, BringsAnUndampedPairToRestAtTheSameEquilibrium) {
   auto residual_speed = [&](double lambda, double* overlap) {
     DemCore core(p, neighbors_for(p));
     core.set_local_damping(lambda);
-    const PeriodicCell cell = square_cell(10.0);
-    place(core, {{4.0, 5.0, 1.0, 1.0}, {4.9 + 0.5e-3, 5.0, 0.8, 0.64}}, cell);
-    core.evaluate(cell);
-    const double dt = 0.05 * std::sqrt(0.64 / p.k_n);
-    for (int k = 0; k < 20000; ++k) core.step(dt, cell, cell);
-    double rx, ry;
-    separation(core, cell, rx, ry);
-    *overlap = 0.9 - std::hypot(rx, ry);
+    *overlap = relaxed_pair_overlap(core, square_cell(10.0), 20000);
     const ParticleSnapshot s = copy_to_host(core.particles());
     return std::abs(s.vx[1] - s.vx[0]);
   };
