@@ -8,6 +8,7 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <map>
 
 #include "commands.hpp"
 #include "host/campaign.hpp"
@@ -86,14 +87,15 @@ int run_command(const RunOptions& options) {
 
   try {
     CampaignClock clock;
-    // Dynamic stages among the first `upto` of a sample's plan.
-    auto dynamic_stages = [&](SampleType t, int upto) {
-      const std::vector<Stage> plan = sample_plan(scene, t);
-      int n = 0;
-      for (int k = 0; k < std::min(upto, int(plan.size())); ++k) n += plan[k].kind != Stage::Kind::fluid;
-      return n;
+    std::map<SampleType, std::vector<Stage>> plans;
+    for (SampleType t : scene.sample.types) plans[t] = sample_plan(scene, t);
+    // Dynamic stages (all but the fluid) among the first `upto` of a sample's plan.
+    auto dynamic_stages = [&](SampleType t, size_t upto) {
+      const std::vector<Stage>& plan = plans.at(t);
+      return int(std::count_if(plan.begin(), plan.begin() + std::min(upto, plan.size()),
+                               [](const Stage& st) { return st.kind != Stage::Kind::fluid; }));
     };
-    for (const SampleId& id : samples) clock.total += dynamic_stages(id.type, 1 << 30);
+    for (const SampleId& id : samples) clock.total += dynamic_stages(id.type, plans.at(id.type).size());
     int done_before = 0;  // in the samples before this one
     bool any_failed = false;
     for (size_t k = 0; k < samples.size(); ++k) {
@@ -102,8 +104,7 @@ int run_command(const RunOptions& options) {
       int stages_run = 0;
       const std::string path = sample_file(scene, id);
       const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
-      const int planned = int(sample_plan(scene, id.type).size());
-      if (saved > 0 && saved < planned) fmt::print("{}: resumed from state {}\n", path, saved - 1);
+      if (saved > 0 && saved < int(plans.at(id.type).size())) fmt::print("{}: resumed from state {}\n", path, saved - 1);
       clock.done = done_before + dynamic_stages(id.type, saved);
       SampleCallbacks cb;
       cb.progress_seconds = scene.output.progress_seconds;
@@ -146,7 +147,7 @@ int run_command(const RunOptions& options) {
         any_failed = true;
         fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       }
-      done_before += dynamic_stages(id.type, 1 << 30);
+      done_before += dynamic_stages(id.type, plans.at(id.type).size());
       const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
       if (k + 1 == samples.size()) fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
     }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -83,13 +84,8 @@ std::vector<CampaignRow> campaign_rows(const Scene& scene) {
       if (id.type != t) continue;
       const std::string path = sample_file(scene, id);
       if (!fs::exists(path)) continue;
-      std::vector<StateRecord> states;
-      const int n = RunFile::state_count(path);
-      for (int k = first_program_stage(plan); k < n; ++k) {
-        StateRecord r = RunFile::read_state(path, k);
-        r.state = SystemState{};  // the summary is enough
-        states.push_back(std::move(r));
-      }
+      std::vector<StateRecord> states = RunFile::read_records(path);
+      states.erase(states.begin(), states.begin() + std::min<size_t>(states.size(), first_program_stage(plan)));
       per_sample.push_back(std::move(states));
     }
     for (int k = first_program_stage(plan); k < int(plan.size()); ++k) {

@@ -252,19 +252,10 @@ int RunFile::state_count(const std::string& path) {
   return count_states(io, file);
 }
 
-StateRecord RunFile::read_state(const std::string& path, int index) {
-  const Io io{path};
-  Handle file = open_run(io, H5F_ACC_RDONLY);
-  const int n = count_states(io, file);
-  if (index < 0 || index >= n)
-    throw std::out_of_range(path + ": state index " + std::to_string(index) + " out of range (" +
-                            (n == 0 ? std::string("the file holds no state")
-                                    : "valid: 0 to " + std::to_string(n - 1)) +
-                            ")");
-  Handle states = open_group(io, file, "states");
-  const std::string name = state_name(index);
-  Handle g = open_group(io, states, name);
-  StateRecord r;
+namespace {
+
+// The attributes of a state group: everything of its record but the arrays.
+void read_record_attributes(const Io& io, hid_t g, StateRecord& r) {
   SystemState& s = r.state;
   r.label = read_string_attr(io, g, "label");
   s.time = read_attr<double>(io, g, "time");
@@ -284,6 +275,26 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   read_attr(io, g, "cell_rate", s.cell.rate, 2);
   read_attr(io, g, "stress", &s.stress[0][0], 4);
 
+}
+
+}  // namespace
+
+StateRecord RunFile::read_state(const std::string& path, int index) {
+  const Io io{path};
+  Handle file = open_run(io, H5F_ACC_RDONLY);
+  const int n = count_states(io, file);
+  if (index < 0 || index >= n)
+    throw std::out_of_range(path + ": state index " + std::to_string(index) + " out of range (" +
+                            (n == 0 ? std::string("the file holds no state")
+                                    : "valid: 0 to " + std::to_string(n - 1)) +
+                            ")");
+  Handle states = open_group(io, file, "states");
+  const std::string name = state_name(index);
+  Handle g = open_group(io, states, name);
+  StateRecord r;
+  read_record_attributes(io, g, r);
+  SystemState& s = r.state;
+
   Handle particles = open_group(io, g, "particles");
   for (const auto& [field, array] : kParticleArrays) {
     s.particles.*array = read_array<double>(io, particles, field);
@@ -301,6 +312,19 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   }
   if (!equal) io.corrupt("state " + name + ": contact arrays of unequal lengths");
   return r;
+}
+
+std::vector<StateRecord> RunFile::read_records(const std::string& path) {
+  const Io io{path};
+  Handle file = open_run(io, H5F_ACC_RDONLY);
+  const int n = count_states(io, file);
+  Handle states = open_group(io, file, "states");
+  std::vector<StateRecord> out(n);
+  for (int k = 0; k < n; ++k) {
+    Handle g = open_group(io, states, state_name(k));
+    read_record_attributes(io, g, out[k]);
+  }
+  return out;
 }
 
 std::vector<TimeSeriesRow> RunFile::read_timeseries(const std::string& path) {

@@ -61,6 +61,9 @@ class RunFile {
   static int state_count(const std::string& path);
   // Throws std::out_of_range, with the valid range in the message, on a bad index.
   static StateRecord read_state(const std::string& path, int index);
+  // Every state's record without its particle and contact arrays (labels, flags, summaries,
+  // cell, stress): cheap, for tables.
+  static std::vector<StateRecord> read_records(const std::string& path);
   static std::vector<TimeSeriesRow> read_timeseries(const std::string& path);
   static std::string scene_text(const std::string& path);
 };

@@ -135,7 +135,6 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
                                   last.stage, last.label);
         return out;
       }
-      out.resumed_from = out.states - 1;
       next = last.stage + 1;
       state = std::move(last.state);
     }

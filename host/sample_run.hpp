@@ -40,7 +40,6 @@ struct SampleOutcome {
   bool complete = false;  // every stage done
   bool failed = false;    // stopped at a stage that missed its goal (on_failure = "stop")
   int states = 0;         // states in the run file
-  int resumed_from = -1;  // state index resumed from, -1 for a new file
   std::string message;
   // Wall time of the stages run by this call: preparation (up to the prepared sample excluded),
   // loading program, and writing the run file.
