@@ -138,9 +138,10 @@ int run_command(const RunOptions& options) {
       };
       const SampleOutcome out = run_sample(scene, id, cb);
       if (stages_run > 0)
-        fmt::print("{}: wall time {:.1f} s: preparation {:.1f} s, loading program {:.1f} s, output {:.1f} s\n", name,
-                   out.preparation_seconds + out.program_seconds + out.output_seconds, out.preparation_seconds,
-                   out.program_seconds, out.output_seconds);
+        fmt::print("{}: wall time {:.1f} s: preparation {:.1f} s, loading program {:.1f} s, output {:.1f} s{}\n", name,
+                   out.preparation_seconds + out.program_seconds + out.output_seconds + out.moduli_seconds,
+                   out.preparation_seconds, out.program_seconds, out.output_seconds,
+                   scene.program.moduli ? fmt::format(", moduli {:.1f} s", out.moduli_seconds) : "");
       if (out.complete) {
         fmt::print("{}: {}complete, {} states\n", path, stages_run == 0 ? "already " : "", out.states);
       } else if (out.failed) {

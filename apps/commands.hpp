@@ -13,17 +13,30 @@ int run_command(const RunOptions& options);
 
 int info_command(const std::string& run_file);
 
+struct ModuliOptionsCli {
+  std::string file;
+  int state = -1;               // every state when negative
+  bool geometric = false;
+  double pivot_tolerance = 1e-12;
+  bool write = true;
+};
+// Exit status 0, 2 for a bad file or index, 3 when a state is unstable.
+int moduli_command(const ModuliOptionsCli& options);
+
 struct BenchOptions {
   std::string data_dir;       // LAMMPS data files of ../shared/peers/lammps/data
   std::string sizes = "1400,5600,10976";
   std::string states = "A,A-cohesive,B-cohesive";
   std::string threads = "1,2";
   int steps = 20000;
+  bool moduli = false;        // the moduli benchmark instead of the step kernels
+  std::string moduli_sizes = "1400,5600,10976,98784";
   // Child mode: one measurement in this process.
   bool child = false;
   int child_n = 0;
   std::string child_state;
 };
 int bench_command(const BenchOptions& options, const std::string& self_path);
+int moduli_bench(const BenchOptions& options);
 
 }  // namespace cohdem::app

@@ -48,6 +48,18 @@ int main(int argc, char** argv) {
   auto* info_cmd = app.add_subcommand("info", "summarize a run file: states, cell, pressure, criteria");
   info_cmd->add_option("file", info_path, "run file (HDF5)")->required();
   info_cmd->callback([&] { status = info_command(info_path); });
+
+  ModuliOptionsCli moduli;
+  auto* moduli_cmd = app.add_subcommand("moduli", "elastic moduli of the equilibrium states of a run file");
+  moduli_cmd->add_option("file", moduli.file, "run file (HDF5); the results are written into it")->required();
+  moduli_cmd->add_option("--state", moduli.state, "one state (index; default: every equilibrium state)")
+      ->check(CLI::NonNegativeNumber);
+  moduli_cmd->add_flag("--geometric", moduli.geometric, "include the geometric terms of the pre-existing forces");
+  moduli_cmd->add_option("--pivot-tolerance", moduli.pivot_tolerance,
+                         "a Cholesky pivot below this fraction of its diagonal entry means a zero mode")
+      ->check(CLI::Range(0.0, 1.0));
+  moduli_cmd->add_flag("!--no-write", moduli.write, "print only, leave the file untouched");
+  moduli_cmd->callback([&] { status = with_kokkos(threads, [&] { return moduli_command(moduli); }); });
 #endif
 
   BenchOptions bench;
@@ -57,10 +69,21 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--states", bench.states, "comma-separated workloads: A, A-cohesive, B-cohesive");
   bench_cmd->add_option("--thread-counts", bench.threads, "comma-separated thread counts");
   bench_cmd->add_option("--steps", bench.steps, "timed steps per measurement")->check(CLI::PositiveNumber);
+#if defined(COHDEM_WITH_HOST)
+  bench_cmd->add_flag("--moduli", bench.moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
+  bench_cmd->add_option("--moduli-sizes", bench.moduli_sizes, "comma-separated N of the moduli benchmark "
+                        "(peer states; 98784 = the 10976 one tiled 3 x 3)");
+#endif
   bench_cmd->add_flag("--child", bench.child, "internal: one measurement in this process")->group("");
   bench_cmd->add_option("--child-n", bench.child_n)->group("");
   bench_cmd->add_option("--child-state", bench.child_state)->group("");
   bench_cmd->callback([&] {
+#if defined(COHDEM_WITH_HOST)
+    if (bench.moduli) {
+      status = with_kokkos(threads, [&] { return moduli_bench(bench); });
+      return;
+    }
+#endif
     if (bench.child) {
       status = with_kokkos(threads, [&] { return bench_command(bench, argv[0]); });
     } else {

@@ -9,6 +9,12 @@ add_library(cohdem_host STATIC
   sample_run.cpp
   campaign.cpp
   run_file.cpp
+  run_file_moduli.cpp
+  elastic_network.cpp
+  stiffness_matrix.cpp
+  cholmod_solver.cpp
+  moduli.cpp
+  state_moduli.cpp
   simulation.cpp
   scene.cpp
 )

@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
@@ -13,10 +14,11 @@
 #include "host/run_file_hdf5.hpp"
 
 namespace cohdem {
-namespace {
 
 namespace fs = std::filesystem;
 using namespace run_file_detail;
+
+namespace {
 
 using ParticleArray = std::vector<double> ParticleSnapshot::*;
 constexpr std::pair<const char*, ParticleArray> kParticleArrays[] = {
@@ -43,45 +45,6 @@ constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {
 
 constexpr const char* kFormat = "cohdem-run";
 constexpr hsize_t kSeriesChunk = 1024;  // rows per chunk: 8 KiB, a few appends' worth
-
-std::string state_name(int index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%05d", index);
-  return name;
-}
-
-// Opens `path` after checking that it is an HDF5 file of this format and version.
-Handle open_run(const Io& io, unsigned flags) {
-  init_hdf5();
-  std::error_code ec;
-  const bool exists = fs::exists(io.path, ec);
-  if (ec) fail(io.path, "cannot be read: " + ec.message());
-  if (!exists) fail(io.path, "no such file");
-  const htri_t is_hdf5 = H5Fis_hdf5(io.path.c_str());
-  if (is_hdf5 == 0) fail(io.path, "not a cohdem run file (not an HDF5 file)");
-  if (is_hdf5 < 0) fail(io.path, "cannot be read" + hdf5_detail());
-  // SEMI: closing the file fails if an object is still open, instead of silently leaving the
-  // file open (unflushed) until that object closes.
-  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
-  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
-  const hid_t id = H5Fopen(io.path.c_str(), flags, fapl);
-  if (id < 0) io.corrupt("cannot open");
-  Handle file(id, H5Fclose);
-  if (H5Aexists(file, "format") <= 0 || read_string_attr(io, file, "format") != kFormat)
-    fail(io.path, std::string("not a cohdem run file (no attribute format = \"") + kFormat + "\")");
-  const int version = read_attr<int>(io, file, "format_version");
-  if (version != RunFile::format_version)
-    fail(io.path, "unsupported format_version " + std::to_string(version) + " (this build reads " +
-                      std::to_string(RunFile::format_version) + ")");
-  return file;
-}
-
-int count_states(const Io& io, hid_t file) {
-  Handle states = open_group(io, file, "states");
-  H5G_info_t info;
-  if (H5Gget_info(states, &info) < 0) io.corrupt("reading group /states");
-  return int(info.nlinks);
-}
 
 void require_equal(std::size_t n, std::size_t m, const std::string& what) {
   if (n != m)
@@ -189,6 +152,81 @@ void write_new_file(const Io& io, const std::string& scene_text) {
 
 }  // namespace
 
+namespace run_file_detail {
+
+std::string state_name(int index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%05d", index);
+  return name;
+}
+
+// Opens `path` after checking that it is an HDF5 file of this format and version.
+Handle open_run(const Io& io, unsigned flags) {
+  init_hdf5();
+  std::error_code ec;
+  const bool exists = fs::exists(io.path, ec);
+  if (ec) fail(io.path, "cannot be read: " + ec.message());
+  if (!exists) fail(io.path, "no such file");
+  const htri_t is_hdf5 = H5Fis_hdf5(io.path.c_str());
+  if (is_hdf5 == 0) fail(io.path, "not a cohdem run file (not an HDF5 file)");
+  if (is_hdf5 < 0) fail(io.path, "cannot be read" + hdf5_detail());
+  // SEMI: closing the file fails if an object is still open, instead of silently leaving the
+  // file open (unflushed) until that object closes.
+  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
+  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
+  const hid_t id = H5Fopen(io.path.c_str(), flags, fapl);
+  if (id < 0) io.corrupt("cannot open");
+  Handle file(id, H5Fclose);
+  if (H5Aexists(file, "format") <= 0 || read_string_attr(io, file, "format") != kFormat)
+    fail(io.path, std::string("not a cohdem run file (no attribute format = \"") + kFormat + "\")");
+  const int version = read_attr<int>(io, file, "format_version");
+  if (version != RunFile::format_version)
+    fail(io.path, "unsupported format_version " + std::to_string(version) + " (this build reads " +
+                      std::to_string(RunFile::format_version) + ")");
+  return file;
+}
+
+int count_states(const Io& io, hid_t file) {
+  Handle states = open_group(io, file, "states");
+  H5G_info_t info;
+  if (H5Gget_info(states, &info) < 0) io.corrupt("reading group /states");
+  return int(info.nlinks);
+}
+
+Handle open_state(const Io& io, hid_t file, int index) {
+  const int n = count_states(io, file);
+  if (index < 0 || index >= n)
+    throw std::out_of_range(io.path + ": state index " + std::to_string(index) + " out of range (" +
+                            (n == 0 ? std::string("the file holds no state")
+                                    : "valid: 0 to " + std::to_string(n - 1)) +
+                            ")");
+  Handle states = open_group(io, file, "states");
+  return open_group(io, states, state_name(index));
+}
+
+void rewrite_safely(const std::string& path, const std::string& what,
+                    const std::function<void(const Io&, hid_t)>& edit) {
+  open_run(Io{path}, H5F_ACC_RDONLY);  // a bad original is reported as such, not as a bad copy
+  const std::string tmp = path + ".tmp";
+  std::error_code ec;
+  try {
+    // A stale .tmp is the remains of an interrupted rewrite: overwrite it.
+    fs::copy_file(path, tmp, fs::copy_options::overwrite_existing);
+    const Io io{tmp};
+    Handle file = open_run(io, H5F_ACC_RDWR);
+    edit(io, file);
+    io.check(file.close(), "closing");
+    fsync_path(tmp, false);
+    fs::rename(tmp, path);
+  } catch (const std::exception& e) {
+    fs::remove(tmp, ec);
+    fail(path, what + " failed, file unchanged: " + e.what());
+  }
+  fsync_path(directory_of(path), true);
+}
+
+}  // namespace run_file_detail
+
 void RunFile::create(const std::string& path, const std::string& scene_text) {
   init_hdf5();
   std::error_code ec;
@@ -226,24 +264,10 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
 void RunFile::append(const std::string& path, const StateRecord& record,
                      const std::vector<TimeSeriesRow>& rows) {
   check_record(record);
-  open_run(Io{path}, H5F_ACC_RDONLY);  // a bad original is reported as such, not as a bad copy
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  try {
-    // A stale .tmp is the remains of an interrupted append: overwrite it.
-    fs::copy_file(path, tmp, fs::copy_options::overwrite_existing);
-    const Io io{tmp};
-    Handle file = open_run(io, H5F_ACC_RDWR);
+  rewrite_safely(path, "append", [&](const Io& io, hid_t file) {
     write_state(io, file, record);
     append_rows(io, file, rows);
-    io.check(file.close(), "closing");
-    fsync_path(tmp, false);
-    fs::rename(tmp, path);
-  } catch (const std::exception& e) {
-    fs::remove(tmp, ec);
-    fail(path, std::string("append failed, file unchanged: ") + e.what());
-  }
-  fsync_path(directory_of(path), true);
+  });
 }
 
 int RunFile::state_count(const std::string& path) {
@@ -282,15 +306,8 @@ void read_record_attributes(const Io& io, hid_t g, StateRecord& r) {
 StateRecord RunFile::read_state(const std::string& path, int index) {
   const Io io{path};
   Handle file = open_run(io, H5F_ACC_RDONLY);
-  const int n = count_states(io, file);
-  if (index < 0 || index >= n)
-    throw std::out_of_range(path + ": state index " + std::to_string(index) + " out of range (" +
-                            (n == 0 ? std::string("the file holds no state")
-                                    : "valid: 0 to " + std::to_string(n - 1)) +
-                            ")");
-  Handle states = open_group(io, file, "states");
+  Handle g = open_state(io, file, index);
   const std::string name = state_name(index);
-  Handle g = open_group(io, states, name);
   StateRecord r;
   read_record_attributes(io, g, r);
   SystemState& s = r.state;

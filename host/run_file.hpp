@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "host/moduli_result.hpp"
 #include "host/system_state.hpp"
 
 namespace cohdem {
@@ -66,6 +67,13 @@ class RunFile {
   static std::vector<StateRecord> read_records(const std::string& path);
   static std::vector<TimeSeriesRow> read_timeseries(const std::string& path);
   static std::string scene_text(const std::string& path);
+
+  // The moduli of state `index`, stored in its group (replacing earlier ones), crash-safe like
+  // append. Throws std::out_of_range on a bad index.
+  static void write_moduli(const std::string& path, int index, const ModuliResult& moduli);
+  static bool has_moduli(const std::string& path, int index);
+  // Throws std::runtime_error when the state has none.
+  static ModuliResult read_moduli(const std::string& path, int index);
 };
 
 }  // namespace cohdem

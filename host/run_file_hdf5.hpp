@@ -3,6 +3,7 @@
 // typed attributes and 1D datasets. Every failure becomes a std::runtime_error naming the file.
 #include <hdf5.h>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -202,5 +203,19 @@ std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
     io.corrupt("reading dataset '" + name + "'");
   return v;
 }
+
+// --- shared by the parts of the run file (run_file.cpp) --------------------------------------
+
+// "00042": the name of state 42's group under /states.
+std::string state_name(int index);
+// Opens `path` after checking that it is a cohdem run file of this build's format version.
+Handle open_run(const Io& io, unsigned flags);
+int count_states(const Io& io, hid_t file);
+// The group of state `index`; throws std::out_of_range, with the valid range, on a bad index.
+Handle open_state(const Io& io, hid_t file, int index);
+// Applies `edit` to a copy of the file and renames the copy over it (crash-safe: a failure or a
+// crash leaves the original intact). `what` names the operation in the error.
+void rewrite_safely(const std::string& path, const std::string& what,
+                    const std::function<void(const Io&, hid_t)>& edit);
 
 }  // namespace cohdem::run_file_detail

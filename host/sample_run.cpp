@@ -10,6 +10,7 @@
 #include "host/preparation.hpp"
 #include "host/run_file.hpp"
 #include "host/simulation.hpp"
+#include "host/state_moduli.hpp"
 
 namespace cohdem {
 namespace {
@@ -17,10 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-double zero_force(const Scene& scene, double pressure) {
-  return scene.equilibrium.force * std::max(scene.material.f0, pressure * scene.grains.d_max);
-}
 
 StateRecord make_record(const Scene& scene, const Stage& stage, int index, SystemState state) {
   StateRecord r;
@@ -175,6 +172,13 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
     const auto written = Clock::now();
     RunFile::append(path, rec, rows);
     out.output_seconds += seconds_since(written);
+    if (scene.program.moduli && stage.kind == Stage::Kind::relax && rec.criteria.all()) {
+      const auto moduli_start = Clock::now();
+      ModuliOptions options;
+      options.geometric = scene.program.moduli_geometric;
+      RunFile::write_moduli(path, k, state_moduli(scene, rec.state, options));
+      out.moduli_seconds += seconds_since(moduli_start);
+    }
     out.states = k + 1;
     if (cb.stage_done) cb.stage_done(stage, rec);
     if (!rec.equilibrated && scene.program.stop_on_failure) {

@@ -44,6 +44,7 @@ struct SampleOutcome {
   // Wall time of the stages run by this call: preparation (up to the prepared sample excluded),
   // loading program, and writing the run file.
   double preparation_seconds = 0, program_seconds = 0, output_seconds = 0;
+  double moduli_seconds = 0;  // [program] moduli: the stiffness matrices and their run-file writes
 };
 
 // Throws std::runtime_error for a run file written by another scene or unreadable.

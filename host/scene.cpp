@@ -317,6 +317,8 @@ void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec&
   std::string on_failure = p.stop_on_failure ? "stop" : "continue";
   choose(r, "on_failure", on_failure, {"stop", "continue"});
   p.stop_on_failure = on_failure == "stop";
+  r.boolean("moduli", p.moduli);
+  r.boolean("moduli_geometric", p.moduli_geometric);
 }
 
 void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g,
@@ -394,7 +396,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
               s.material, s.sample);
   const TableReader program = reader(
       "program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
-                  "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure"});
+                  "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure",
+                  "moduli", "moduli_geometric"});
   read_program(program, s.material, s.grains, s.program);
   if (s.material.f0 == 0 && s.program.pressure == 0)
     program.fail("a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "

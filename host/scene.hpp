@@ -66,6 +66,8 @@ struct ProgramSpec {
   std::vector<double> cycles;     // [program] cycles: unload at these pressures, reload past them
   double max_time = 2e4;          // [program] max_time > 0: time budget per state, units of T0
   bool stop_on_failure = true;    // [program] on_failure = "stop" | "continue"
+  bool moduli = false;            // [program] moduli: elastic moduli of every equilibrium state
+  bool moduli_geometric = false;  // [program] moduli_geometric: with the geometric terms
 };
 
 struct NumericsSpec {

@@ -41,9 +41,8 @@ struct ContactLaw {
 
   KOKKOS_INLINE_FUNCTION double attraction(double h) const {
     if (!Adhesion) return 0.0;
-    if (h <= 0.0) return -p.f0;
-    if (h < p.d0) return -p.f0 * (1.0 - h / p.d0);
-    return 0.0;
+    const double ramp = -p.f0 * (1.0 - h / p.d0);
+    return h <= 0.0 ? -p.f0 : (h < p.d0 ? ramp : 0.0);
   }
 
   // alpha_N = 2 zeta sqrt(m_ij K_N), constant per pair (the kernel reads it precomputed).
@@ -56,40 +55,44 @@ struct ContactLaw {
   }
 
   // Incremental tangential force, clipped by the elastic normal force. Sets *sliding when clipped.
+  // Written with selects, not branches, so that the pair kernel vectorizes.
   KOKKOS_INLINE_FUNCTION double tangential(double f_t, double slip_increment, double f_ne,
                                            bool* sliding) const {
     f_t -= p.k_t * slip_increment;
     const double bound = p.mu * f_ne;
-    *sliding = false;
-    if (f_t > bound) { f_t = bound; *sliding = true; }
-    if (f_t < -bound) { f_t = -bound; *sliding = true; }
-    return f_t;
+    *sliding = dm::abs(f_t) > bound;
+    return dm::min(dm::max(f_t, -bound), bound);
   }
 
-  // Optional tangential dashpot -2 zeta_t sqrt(m_ij K_T) (slip rate), below the Coulomb
-  // threshold only; like the rolling one it vanishes at rest.
-  KOKKOS_INLINE_FUNCTION double tangential_viscous(double slip_rate, double m_i, double m_j) const {
-    if (p.zeta_t == 0.0) return 0.0;
-    return -2.0 * p.zeta_t * dm::sqrt(m_i * m_j / (m_i + m_j) * p.k_t) * slip_rate;
+  // Optional tangential dashpot coefficient 2 zeta_t sqrt(m_ij K_T), constant per pair; the
+  // dashpot acts on the slip rate below the Coulomb threshold only, so it vanishes at rest.
+  KOKKOS_INLINE_FUNCTION double tangential_dashpot(double m_i, double m_j) const {
+    return 2.0 * p.zeta_t * dm::sqrt(m_i * m_j / (m_i + m_j) * p.k_t);
   }
 
-  // Optional rolling dashpot -2 zeta_r sqrt(I_ij K_R) (omega_i - omega_j), applied below the
-  // rolling threshold only: it vanishes at rest, so equilibrium states are those of SPEC's law.
-  KOKKOS_INLINE_FUNCTION double rolling_viscous(double relative_spin, double i_i, double i_j) const {
-    if (!Rolling || p.zeta_r == 0.0) return 0.0;
-    return -2.0 * p.zeta_r * dm::sqrt(i_i * i_j / (i_i + i_j) * p.k_r) * relative_spin;
+  // Optional rolling dashpot coefficient 2 zeta_r sqrt(I_ij K_R), constant per pair, acting on
+  // omega_i - omega_j below the rolling threshold only: it vanishes at rest, so equilibrium states
+  // are those of SPEC's law.
+  KOKKOS_INLINE_FUNCTION double rolling_dashpot(double i_i, double i_j) const {
+    return Rolling ? 2.0 * p.zeta_r * dm::sqrt(i_i * i_j / (i_i + i_j) * p.k_r) : 0.0;
+  }
+
+  // Whether either optional dashpot is on (the pair kernel skips them otherwise).
+  KOKKOS_INLINE_FUNCTION bool extra_dashpots() const {
+    return p.zeta_t != 0.0 || (Rolling && p.zeta_r != 0.0);
   }
 
   // Incremental rolling moment from the relative rotation increment (omega_i - omega_j) dt.
   KOKKOS_INLINE_FUNCTION double rolling_moment(double gamma, double rotation_increment, double f_ne,
                                                bool* limit) const {
-    *limit = false;
-    if (!Rolling) return 0.0;
+    if (!Rolling) {
+      *limit = false;
+      return 0.0;
+    }
     gamma -= p.k_r * rotation_increment;
     const double bound = p.mu_r * f_ne;
-    if (gamma > bound) { gamma = bound; *limit = true; }
-    if (gamma < -bound) { gamma = -bound; *limit = true; }
-    return gamma;
+    *limit = dm::abs(gamma) > bound;
+    return dm::min(dm::max(gamma, -bound), bound);
   }
 };
 

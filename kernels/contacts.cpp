@@ -18,6 +18,8 @@ void Contacts::allocate(int n_particles, int n_pairs) {
   state_ = StateView("state", n_pairs);
   f_n_ = ScalarView("normal_force", n_pairs);
   alpha_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "dashpot"), n_pairs);
+  alpha_t_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "tangential_dashpot"), n_pairs);
+  alpha_r_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "rolling_dashpot"), n_pairs);
   f_pair_ = Vec2View("pair_force", n_pairs);
   r_pair_ = Vec2View("separation", n_pairs);
   torque_i_ = ScalarView("torque_on_first", n_pairs);

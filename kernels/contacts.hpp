@@ -24,8 +24,11 @@ class Contacts {
   ScalarView rolling_moment() const { return gamma_; }
   StateView state() const { return state_; }
 
-  // Normal dashpot coefficient alpha_N = 2 zeta sqrt(m_ij K_N) of each pair, set at each build.
+  // Dashpot coefficients of each pair, set at each build: normal alpha_N = 2 zeta sqrt(m_ij K_N),
+  // and the optional tangential and rolling ones (zero when off).
   ScalarView dashpot() const { return alpha_; }
+  ScalarView tangential_dashpot() const { return alpha_t_; }
+  ScalarView rolling_dashpot() const { return alpha_r_; }
 
   // Outputs of the last force evaluation.
   ScalarView normal_force() const { return f_n_; }         // total F_N, compression positive
@@ -40,7 +43,7 @@ class Contacts {
  private:
   int n_particles_ = 0, n_pairs_ = 0;
   IndexView i_, j_, first_offset_, second_offset_, second_pairs_;
-  ScalarView f_t_, gamma_, f_n_, torque_i_, torque_j_, alpha_;
+  ScalarView f_t_, gamma_, f_n_, torque_i_, torque_j_, alpha_, alpha_t_, alpha_r_;
   Vec2View f_pair_, r_pair_;
   StateView state_;
 };

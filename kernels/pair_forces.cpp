@@ -11,24 +11,41 @@ void compute_pair_forces(const ContactParams& params, const Particles& particles
     const PairForceKernel<Law> kernel{law, cell, dt,
                                       particles.reduced_position(), particles.velocity(),
                                       particles.predicted_velocity(), particles.angular_velocity(),
-                                      particles.diameter(), particles.mass(), particles.inertia(),
+                                      particles.diameter(),
                                       contacts.first_index(), contacts.second_index(),
                                       contacts.tangential_force(), contacts.rolling_moment(),
                                       contacts.normal_force(), contacts.torque_on_first(),
-                                      contacts.torque_on_second(), contacts.dashpot(), contacts.pair_force(), contacts.separation(),
+                                      contacts.torque_on_second(), contacts.dashpot(),
+                                      contacts.tangential_dashpot(), contacts.rolling_dashpot(),
+                                      contacts.pair_force(), contacts.separation(),
                                       contacts.state(), pair_partials, contacts.size()};
     Kokkos::parallel_for("cohdem::pair_forces",
                          Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())), kernel);
   });
 }
 
+// A functor, not a lambda: nvcc refuses device lambdas inside the generic lambda of with_contact_law.
+template <class Law>
+struct PairConstantsKernel {
+  Law law;
+  IndexView i, j;
+  ScalarView m, inertia, alpha, alpha_t, alpha_r;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int p) const {
+    alpha(p) = law.dashpot(m(i(p)), m(j(p)));
+    alpha_t(p) = law.tangential_dashpot(m(i(p)), m(j(p)));
+    alpha_r(p) = law.rolling_dashpot(inertia(i(p)), inertia(j(p)));
+  }
+};
+
 void compute_pair_constants(const ContactParams& params, const Particles& particles, Contacts& contacts) {
-  const ContactLaw<false, false> law{params};
-  IndexView i = contacts.first_index(), j = contacts.second_index();
-  ScalarView m = particles.mass(), alpha = contacts.dashpot();
-  Kokkos::parallel_for(
-      "cohdem::pair_constants", Kokkos::RangePolicy<ExecSpace>(0, contacts.size()),
-      KOKKOS_LAMBDA(int p) { alpha(p) = law.dashpot(m(i(p)), m(j(p))); });
+  with_contact_law(params, [&](auto law) {
+    const PairConstantsKernel<decltype(law)> kernel{law, contacts.first_index(), contacts.second_index(),
+                                                    particles.mass(), particles.inertia(),
+                                                    contacts.dashpot(), contacts.tangential_dashpot(),
+                                                    contacts.rolling_dashpot()};
+    Kokkos::parallel_for("cohdem::pair_constants", Kokkos::RangePolicy<ExecSpace>(0, contacts.size()), kernel);
+  });
 }
 
 }  // namespace cohdem

@@ -57,6 +57,34 @@ grep -q "resumed from state $((n - 1))" run2.log || { cat run2.log; echo "FAIL: 
 "$py" "$src/tests/compare_run_files.py" ../$file out/killed/type2_s1.h5 || { echo "FAIL: resumed run differs"; exit 1; }
 cd ..
 
+# Moduli of every equilibrium state, written into the run file; a bad index names the range.
+"$cohdem" moduli --state 3 --no-write $file > moduli_dry.log 2>&1 || { cat moduli_dry.log; echo "FAIL: moduli --no-write"; exit 1; }
+"$py" -c "import h5py,sys; sys.exit('moduli' in h5py.File(sys.argv[1])['states/00003'])" $file \
+  || { echo "FAIL: --no-write wrote moduli"; exit 1; }
+set +e
+"$cohdem" moduli $file > moduli.log 2>&1
+status=$?
+set -e
+[ $status = 0 ] || [ $status = 3 ] || { cat moduli.log; echo "FAIL: moduli exit status $status"; exit 1; }
+grep -q "skipped: not an equilibrium state" moduli.log || { cat moduli.log; echo "FAIL: the fluid was not skipped"; exit 1; }
+"$py" - $file <<'PY' || { cat moduli.log; echo "FAIL: moduli in the run file"; exit 1; }
+import h5py, sys
+f = h5py.File(sys.argv[1])
+states = f["states"]
+written = [k for k in states if "moduli" in states[k]]
+assert len(written) >= len(states) - 2, written  # all but the fluid and the aggregate
+for k in written:
+    m = states[k]["moduli"].attrs
+    if m["stable"]:
+        assert m["B_reuss"] <= m["B_voigt"] and m["B"] > 0 and m["G"] > 0, (k, dict(m))
+print("moduli of", len(written), "states, B at the last:", states[written[-1]]["moduli"].attrs["B"])
+PY
+set +e
+"$cohdem" moduli --state 999 $file > moduli_bad.log 2>&1
+status=$?
+set -e
+[ $status = 2 ] && grep -q "out of range" moduli_bad.log || { cat moduli_bad.log; echo "FAIL: bad state index"; exit 1; }
+
 sed -e 's/^e_N = 0.015/e_N = 1.5/' -e 's|out/default|out/bad|' short.toml > bad.toml
 set +e
 "$cohdem" run bad.toml > bad.log 2>&1

@@ -384,5 +384,56 @@ TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
   EXPECT_GT(committed, 0);
 }
 
+TEST_F(RunFileTest, ModuliRoundTripAndReplaceWithoutTouchingTheState) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  RunFile::append(file, make_record(1, 20, 30), {});
+  RunFile::append(file, make_record(2, 20, 30), {});
+  EXPECT_FALSE(RunFile::has_moduli(file, 1));
+  expect_error([&] { RunFile::read_moduli(file, 1); }, file, "no moduli");
+  ModuliResult m;
+  m.stable = true;
+  m.elastic = false;
+  m.threshold_pairs = {3, 7};
+  m.bonds = 2;
+  m.c11 = 1.5e4;
+  m.c22 = 1.4e4;
+  m.c12 = 3e3;
+  m.bulk = 0.5 * (1.45e4 + 3e3);
+  m.compliance[0][1] = m.compliance[1][0] = -2e-5;
+  m.z2 = 3.25;
+  m.pairs = {0, 4};
+  m.dfn = {0.25, -0.5};
+  m.dft = {1e-3, 2e-3};
+  m.dgamma = {0.0, -1e-6};
+  m.energy = {1.0, 2.0};
+  m.failed_dof = "";
+  m.factor_memory = 123456;
+  RunFile::write_moduli(file, 1, m);
+  m.c11 = 1.6e4;  // computed again: replaced
+  RunFile::write_moduli(file, 1, m);
+  ASSERT_TRUE(RunFile::has_moduli(file, 1));
+  EXPECT_FALSE(RunFile::has_moduli(file, 0));
+  const ModuliResult back = RunFile::read_moduli(file, 1);
+  EXPECT_EQ(back.c11, 1.6e4);
+  EXPECT_EQ(back.c12, m.c12);
+  EXPECT_EQ(back.compliance[1][0], m.compliance[1][0]);
+  EXPECT_EQ(back.z2, m.z2);
+  EXPECT_TRUE(back.stable);
+  EXPECT_FALSE(back.elastic);
+  EXPECT_EQ(back.threshold_pairs, m.threshold_pairs);
+  EXPECT_EQ(back.pairs, m.pairs);
+  EXPECT_EQ(back.dfn, m.dfn);
+  EXPECT_EQ(back.dgamma, m.dgamma);
+  EXPECT_EQ(back.energy, m.energy);
+  EXPECT_EQ(back.factor_memory, m.factor_memory);
+  expect_same(RunFile::read_state(file, 1), make_record(2, 20, 30));
+  // A bad index throws before anything is written.
+  const std::string before = bytes_of(file);
+  EXPECT_THROW(RunFile::write_moduli(file, 2, m), std::out_of_range);
+  EXPECT_EQ(bytes_of(file), before);
+  EXPECT_FALSE(fs::exists(file + ".tmp"));
+}
+
 }  // namespace
 }  // namespace cohdem

@@ -1,0 +1,78 @@
+// `cohdem moduli RUN.h5`: elastic moduli of the equilibrium states of a run file, written into
+// it (each state's moduli group) and printed as a table.
+#include <fmt/core.h>
+
+#include <exception>
+
+#include "commands.hpp"
+#include "host/run_file.hpp"
+#include "host/state_moduli.hpp"
+
+namespace cohdem::app {
+namespace {
+
+void print_header() {
+  fmt::print("{:>5} {:<26} {:>9} {:>8} {:>6} {:>6} {:>7} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} "
+             "{:>8}\n",
+             "state", "label", "P", "Phi", "z", "stable", "elastic", "B", "G", "C12", "B_voigt", "G_voigt",
+             "B_reuss", "Z2", "f95", "bonds", "seconds");
+}
+
+void print_row(int k, const StateRecord& r, const ModuliResult& m) {
+  const double seconds = m.assembly_seconds + m.factorization_seconds + m.solve_seconds;
+  fmt::print("{:>5} {:<26} {:>9.3g} {:>8.5f} {:>6.3f} {:>6} {:>7} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} "
+             "{:>11.5g} {:>11.4g} {:>9.4f} {:>6} {:>8.3f}\n",
+             k, r.label, r.state.pressure, r.summary.phi, r.summary.z, m.stable ? "yes" : "NO",
+             m.elastic ? "yes" : "no", m.bulk, m.shear, m.c12, m.bulk_voigt, m.shear_voigt, m.bulk_reuss, m.z2,
+             m.energy_fraction_95, m.bonds, seconds);
+  if (!m.stable)
+    fmt::print("      unstable: the factorization failed at column {} ({}); no moduli\n", m.failed_column,
+               m.failed_dof);
+  if (!m.elastic) {
+    fmt::print("      not elastic: {} contact(s) at the sliding or rolling threshold:", m.threshold_pairs.size());
+    for (std::size_t q = 0; q < m.threshold_pairs.size() && q < 10; ++q) fmt::print(" {}", m.threshold_pairs[q]);
+    fmt::print("{}\n", m.threshold_pairs.size() > 10 ? " ..." : "");
+  }
+}
+
+}  // namespace
+
+int moduli_command(const ModuliOptionsCli& o) {
+  try {
+    const Scene scene = parse_scene(RunFile::scene_text(o.file), o.file + " (stored scene)");
+    const int n = RunFile::state_count(o.file);
+    std::vector<int> states;
+    if (o.state >= 0) {
+      if (o.state >= n)
+        throw std::out_of_range(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, o.state, n - 1));
+      states.push_back(o.state);
+    } else {
+      for (int k = 0; k < n; ++k) states.push_back(k);
+    }
+    ModuliOptions options;
+    options.geometric = o.geometric;
+    options.pivot_tolerance = o.pivot_tolerance;
+    fmt::print("{}: moduli of {} state(s){}{}\n", o.file, states.size(), o.geometric ? ", with geometric terms" : "",
+               o.write ? "" : " (not written)");
+    print_header();
+    int unstable = 0;
+    for (int k : states) {
+      const StateRecord r = RunFile::read_state(o.file, k);
+      if (!r.criteria.all()) {
+        fmt::print("{:>5} {:<26} skipped: not an equilibrium state\n", k, r.label);
+        continue;
+      }
+      const ModuliResult m = state_moduli(scene, r.state, options);
+      unstable += !m.stable;
+      if (o.write) RunFile::write_moduli(o.file, k, m);
+      print_row(k, r, m);
+      std::fflush(stdout);
+    }
+    return unstable > 0 ? 3 : 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "cohdem: {}\n", e.what());
+    return 2;
+  }
+}
+
+}  // namespace cohdem::app

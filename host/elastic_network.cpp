@@ -1,0 +1,104 @@
+#include "host/elastic_network.hpp"
+
+#include <cmath>
+
+#include "kernels/periodic_cell.hpp"
+
+namespace cohdem {
+namespace {
+
+constexpr double kThresholdMargin = 1e-9;  // relative: a clipped force sits at its bound to rounding
+
+// Rattlers of a cohesionless state: disks with fewer than two force-carrying bonds, found
+// iteratively as their removal unloads their neighbours' bonds.
+std::vector<bool> find_rattlers(const std::vector<Bond>& bonds, int n, double zero_force) {
+  std::vector<bool> rattler(n, false);
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::vector<int> carrying(n, 0);
+    for (const Bond& b : bonds) {
+      if (std::abs(b.f_n) <= zero_force || rattler[b.i] || rattler[b.j]) continue;
+      ++carrying[b.i];
+      ++carrying[b.j];
+    }
+    for (int k = 0; k < n; ++k) {
+      if (!rattler[k] && carrying[k] < 2) {
+        rattler[k] = true;
+        changed = true;
+      }
+    }
+  }
+  return rattler;
+}
+
+}  // namespace
+
+ElasticNetwork elastic_network(const SystemState& state, const ContactParams& params, double zero_force) {
+  const ParticleSnapshot& p = state.particles;
+  const ContactSnapshot& c = state.contacts;
+  ElasticNetwork net;
+  net.disk_count = p.size();
+  net.length[0] = state.cell.length[0];
+  net.length[1] = state.cell.length[1];
+  net.area = net.length[0] * net.length[1];
+  net.rolling = params.mu_r > 0.0;
+  net.k_n = params.k_n;
+  net.k_t = params.k_t;
+  net.k_r = net.rolling ? params.k_r : 0.0;
+  double disk_area = 0;
+  for (double d : p.diameter) disk_area += M_PI * d * d / 4;
+  net.phi = disk_area / net.area;
+  net.z = net.disk_count > 0 ? 2.0 * c.size() / net.disk_count : 0.0;
+
+  PeriodicCell cell;
+  cell.length[0] = net.length[0];
+  cell.length[1] = net.length[1];
+  std::vector<Bond> all;
+  all.reserve(c.size());
+  for (int q = 0; q < c.size(); ++q) {
+    Bond b;
+    b.i = c.i[q];
+    b.j = c.j[q];
+    b.pair = q;
+    cell.separation(p.sx[b.i], p.sy[b.i], p.sx[b.j], p.sy[b.j], b.rx, b.ry);
+    b.distance = std::hypot(b.rx, b.ry);
+    b.nx = b.rx / b.distance;
+    b.ny = b.ry / b.distance;
+    b.radius_i = 0.5 * p.diameter[b.i];
+    b.radius_j = 0.5 * p.diameter[b.j];
+    const double h = b.distance - b.radius_i - b.radius_j;
+    b.contact = (c.state[q] & kContact) != 0;
+    b.f_n = c.normal_force[q];
+    b.f_t = c.tangential_force[q];
+    b.gamma = c.rolling_moment[q];
+    if (b.contact) {
+      b.f_ne = -params.k_n * h;
+      b.k_n = net.k_n;
+      b.k_t = net.k_t;
+      b.k_r = net.k_r;
+    } else {
+      b.k_n = params.d0 > 0.0 ? -params.f0 / params.d0 : 0.0;
+    }
+    all.push_back(b);
+  }
+
+  const std::vector<bool> rattler =
+      params.f0 > 0.0 ? std::vector<bool>(net.disk_count, false) : find_rattlers(all, net.disk_count, zero_force);
+  net.active.assign(net.disk_count, -1);
+  for (int k = 0; k < net.disk_count; ++k)
+    if (!rattler[k]) net.active[k] = net.active_count++;
+  for (const Bond& b : all) {
+    if (rattler[b.i] || rattler[b.j]) continue;
+    if (b.contact) {
+      const double bound = b.f_ne * (1.0 - kThresholdMargin);
+      const unsigned char s = c.state[b.pair];
+      const bool sliding = (s & kSliding) || std::abs(b.f_t) >= params.mu * bound;
+      const bool rolling = net.rolling && ((s & kRollingLimit) || std::abs(b.gamma) >= params.mu_r * bound);
+      if (sliding || rolling) net.at_threshold.push_back(int(net.bonds.size()));
+    }
+    net.bonds.push_back(b);
+  }
+  return net;
+}
+
+}  // namespace cohdem

@@ -1,0 +1,38 @@
+#pragma once
+// The elastic moduli of one state and the force increments of its elastic response, as
+// computed (host/moduli.hpp) and stored with the state in the run file.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace cohdem {
+
+struct ModuliResult {
+  // Stability: false when the factorization failed; then only the fields up to `failed_dof`
+  // and the estimates are set.
+  bool stable = false;
+  int failed_column = -1;
+  std::string failed_dof;          // e.g. "disk 17 rotation" or "cell strain 1"
+  double smallest_pivot_ratio = 0;
+  // Elasticity: no bond at its sliding or rolling threshold.
+  bool elastic = true;
+  std::vector<int> threshold_pairs;  // contact-list indices of the bonds at their threshold
+  int bonds = 0, rattlers = 0, dofs = 0;
+  // Moduli: C is the stiffness of the cell strains per unit area, the stress increment
+  // (compression positive) per unit contraction; the compliance S = C^-1.
+  double c11 = 0, c22 = 0, c12 = 0, bulk = 0, shear = 0;
+  double compliance[2][2] = {{0, 0}, {0, 0}};
+  // Estimates of SPEC section 7.
+  double bulk_voigt = 0, shear_voigt = 0, bulk_reuss = 0, z2 = 0;
+  // Response to an isotropic pressure increment dP = 1: per bond (the state's contact-list
+  // order of `pairs`), the increments of F_N, F_T and Gamma and the elastic energy.
+  std::vector<int> pairs;
+  std::vector<double> dfn, dft, dgamma, energy;
+  double energy_fraction_95 = 0;   // fraction of bonds carrying 95% of that energy
+  bool geometric = false;          // computed with the geometric terms
+  // Costs.
+  double assembly_seconds = 0, factorization_seconds = 0, solve_seconds = 0;
+  std::size_t factor_memory = 0;   // peak bytes allocated by CHOLMOD
+};
+
+}  // namespace cohdem
