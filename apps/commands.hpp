@@ -23,6 +23,19 @@ struct ModuliOptionsCli {
 // Exit status 0, 2 for a bad file or index, 3 when a state is unstable.
 int moduli_command(const ModuliOptionsCli& options);
 
+struct RenderOptionsCli {
+  std::string file, output;
+  int state = -1;             // the last state when negative
+  bool all = false;           // every state, OUT_NNNNN.png
+  std::string kind = "network";
+  int width = 1600;
+  double max_width = 0, force_scale = 0, magnification = 0;
+  bool fill = false, distant_blue = false;
+  int samples = 8;
+};
+// Exit status 0, or 2 with a message naming the problem.
+int render_command(const RenderOptionsCli& options);
+
 struct BenchOptions {
   std::string data_dir;       // LAMMPS data files of ../shared/peers/lammps/data
   std::string sizes = "1400,5600,10976";

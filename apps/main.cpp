@@ -49,6 +49,29 @@ int main(int argc, char** argv) {
   info_cmd->add_option("file", info_path, "run file (HDF5)")->required();
   info_cmd->callback([&] { status = info_command(info_path); });
 
+  RenderOptionsCli render;
+  auto* render_cmd = app.add_subcommand("render", "draw saved states offscreen as PNG (SPEC section 8)");
+  render_cmd->add_option("file", render.file, "run file (HDF5)")->required();
+  render_cmd->add_option("-o,--output", render.output, "PNG file (with --all: OUT_NNNNN.png)")->required();
+  render_cmd->add_option("--state", render.state, "state index (default: the last)")->check(CLI::NonNegativeNumber);
+  render_cmd->add_flag("--all", render.all, "every state, as a numbered sequence");
+  render_cmd->add_option("--kind", render.kind, "network (forces), displacements (to the next state), increments "
+                         "(elastic response, needs cohdem moduli)")
+      ->check(CLI::IsMember({"network", "displacements", "increments"}));
+  render_cmd->add_option("--width", render.width, "image width in pixels (the height follows the cell)")
+      ->check(CLI::Range(1, 16384));
+  render_cmd->add_option("--force-scale", render.force_scale,
+                         "|F_N| drawn at the widest segment, fixed across a sequence (default: the largest)")
+      ->check(CLI::PositiveNumber);
+  render_cmd->add_option("--max-width", render.max_width, "widest segment in pixels (default: 0.4 mean diameters)")
+      ->check(CLI::PositiveNumber);
+  render_cmd->add_option("--magnification", render.magnification, "displacement arrows (default: longest = 2 diameters)")
+      ->check(CLI::PositiveNumber);
+  render_cmd->add_flag("--fill", render.fill, "disks lightly filled instead of outlined");
+  render_cmd->add_flag("--distant-blue", render.distant_blue, "distant attractive pairs in blue");
+  render_cmd->add_option("--samples", render.samples, "multisampling (antialiasing) samples")->check(CLI::Range(1, 32));
+  render_cmd->callback([&] { status = render_command(render); });
+
   ModuliOptionsCli moduli;
   auto* moduli_cmd = app.add_subcommand("moduli", "elastic moduli of the equilibrium states of a run file");
   moduli_cmd->add_option("file", moduli.file, "run file (HDF5); the results are written into it")->required();

@@ -15,9 +15,10 @@ add_library(cohdem_host STATIC
   cholmod_solver.cpp
   moduli.cpp
   state_moduli.cpp
+  state_picture.cpp
   simulation.cpp
   scene.cpp
 )
-target_link_libraries(cohdem_host PUBLIC cohdem_kernels cohdem::hdf5 tomlplusplus::tomlplusplus
+target_link_libraries(cohdem_host PUBLIC cohdem_kernels cohdem_render cohdem::hdf5 tomlplusplus::tomlplusplus
   Eigen3::Eigen cohdem::cholmod PkgConfig::FFTW3 fmt::fmt)
 target_compile_options(cohdem_host PRIVATE ${COHDEM_WARNINGS})

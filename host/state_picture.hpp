@@ -1,0 +1,26 @@
+#pragma once
+// Pictures of saved states under their scene (SPEC section 8), written as PNG with the state's
+// P*, Phi and N in the text metadata: shared by `cohdem render` and the loading programs.
+#include <string>
+
+#include "host/run_file.hpp"
+#include "host/scene.hpp"
+#include "render/network_picture.hpp"
+
+namespace cohdem {
+
+enum class PictureKind { network, displacements, increments };
+
+struct PictureRequest {
+  PictureKind kind = PictureKind::network;
+  render::NetworkStyle style;  // zero_force and title are filled in when left at their defaults
+  int samples = 8;             // multisampling
+};
+
+// Renders state `index` of the run file (with `next` for displacements, the stored moduli for
+// increments) and writes `png`. Returns the seconds spent rendering (without file I/O).
+// Throws std::runtime_error / std::out_of_range naming the problem.
+double write_state_picture(const std::string& run_file, const Scene& scene, int index, PictureRequest request,
+                           const std::string& png);
+
+}  // namespace cohdem

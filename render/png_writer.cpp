@@ -1,0 +1,93 @@
+#include "render/png_writer.hpp"
+
+#include <png.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+namespace cohdem::render {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error(path + ": " + what);
+}
+
+struct File {
+  std::FILE* f;
+  ~File() {
+    if (f) std::fclose(f);
+  }
+};
+
+}  // namespace
+
+void write_png(const std::string& path, const Image& image,
+               const std::vector<std::pair<std::string, std::string>>& metadata) {
+  const std::string tmp = path + ".tmp";
+  {
+    File file{std::fopen(tmp.c_str(), "wb")};
+    if (!file.f) fail(path, "cannot be written");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) fail(path, "libpng could not start");
+    if (setjmp(png_jmpbuf(png))) {
+      png_destroy_write_struct(&png, &info);
+      std::filesystem::remove(tmp);
+      fail(path, "libpng failed while writing");
+    }
+    png_init_io(png, file.f);
+    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    std::vector<png_text> text(metadata.size());
+    for (std::size_t k = 0; k < metadata.size(); ++k) {
+      text[k].compression = PNG_TEXT_COMPRESSION_NONE;
+      text[k].key = const_cast<char*>(metadata[k].first.c_str());
+      text[k].text = const_cast<char*>(metadata[k].second.c_str());
+    }
+    if (!text.empty()) png_set_text(png, info, text.data(), int(text.size()));
+    png_write_info(png, info);
+    for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
+    png_write_end(png, nullptr);
+    png_destroy_write_struct(&png, &info);
+    if (std::fflush(file.f) != 0) fail(path, "cannot be written (disk full?)");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) fail(path, "cannot be replaced: " + ec.message());
+}
+
+Image read_png(const std::string& path, std::vector<std::pair<std::string, std::string>>* metadata) {
+  File file{std::fopen(path.c_str(), "rb")};
+  if (!file.f) fail(path, "no such file");
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (!info) fail(path, "libpng could not start");
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    fail(path, "not a readable PNG file");
+  }
+  png_init_io(png, file.f);
+  png_read_info(png, info);
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_gray_to_rgb(png);
+  png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
+  png_read_update_info(png, info);
+  Image image;
+  image.width = int(png_get_image_width(png, info));
+  image.height = int(png_get_image_height(png, info));
+  image.rgba.resize(std::size_t(image.width) * image.height * 4);
+  for (int y = 0; y < image.height; ++y) png_read_row(png, image.pixel(0, y), nullptr);
+  png_read_end(png, info);
+  if (metadata) {
+    png_textp text = nullptr;
+    const int n = png_get_text(png, info, &text, nullptr);
+    for (int k = 0; k < n; ++k) metadata->emplace_back(text[k].key, text[k].text);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return image;
+}
+
+}  // namespace cohdem::render
