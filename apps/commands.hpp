@@ -44,6 +44,9 @@ struct BenchOptions {
   int steps = 20000;
   bool moduli = false;        // the moduli benchmark instead of the step kernels
   std::string moduli_sizes = "1400,5600,10976,98784";
+  bool render = false;        // the rendering benchmark instead
+  std::string render_sizes = "10976,98784";
+  int render_width = 2048;
   // Child mode: one measurement in this process.
   bool child = false;
   int child_n = 0;
@@ -51,5 +54,6 @@ struct BenchOptions {
 };
 int bench_command(const BenchOptions& options, const std::string& self_path);
 int moduli_bench(const BenchOptions& options);
+int render_bench(const BenchOptions& options);
 
 }  // namespace cohdem::app

@@ -96,6 +96,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_flag("--moduli", bench.moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
   bench_cmd->add_option("--moduli-sizes", bench.moduli_sizes, "comma-separated N of the moduli benchmark "
                         "(peer states; 98784 = the 10976 one tiled 3 x 3)");
+  bench_cmd->add_flag("--render", bench.render, "time the force-network pictures instead");
+  bench_cmd->add_option("--render-sizes", bench.render_sizes, "comma-separated N of the rendering benchmark");
+  bench_cmd->add_option("--render-width", bench.render_width, "picture width in pixels")->check(CLI::Range(16, 16384));
 #endif
   bench_cmd->add_flag("--child", bench.child, "internal: one measurement in this process")->group("");
   bench_cmd->add_option("--child-n", bench.child_n)->group("");
@@ -104,6 +107,10 @@ int main(int argc, char** argv) {
 #if defined(COHDEM_WITH_HOST)
     if (bench.moduli) {
       status = with_kokkos(threads, [&] { return moduli_bench(bench); });
+      return;
+    }
+    if (bench.render) {
+      status = render_bench(bench);
       return;
     }
 #endif

@@ -11,6 +11,7 @@
 #include "host/run_file.hpp"
 #include "host/simulation.hpp"
 #include "host/state_moduli.hpp"
+#include "host/state_picture.hpp"
 
 namespace cohdem {
 namespace {
@@ -178,6 +179,13 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       options.geometric = scene.program.moduli_geometric;
       RunFile::write_moduli(path, k, state_moduli(scene, rec.state, options));
       out.moduli_seconds += seconds_since(moduli_start);
+    }
+    if (scene.output.render) {
+      const auto render_start = Clock::now();
+      PictureRequest picture;
+      picture.style.width_px = scene.output.render_width;
+      write_state_picture(path, scene, k, picture, fmt::format("{}_{:05d}.png", path.substr(0, path.size() - 3), k));
+      out.output_seconds += seconds_since(render_start);
     }
     out.states = k + 1;
     if (cb.stage_done) cb.stage_done(stage, rec);

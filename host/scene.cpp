@@ -353,6 +353,9 @@ void read_output(const TableReader& r, OutputSpec& o) {
     r.fail("output.directory = \"\" is out of range: allowed a non-empty folder name");
   r.count("timeseries_every", o.timeseries_every, 1);
   r.non_negative("progress_seconds", o.progress_seconds);
+  r.boolean("render", o.render);
+  r.count("render_width", o.render_width, 16);
+  r.require(o.render_width <= 16384, "render_width", o.render_width, "[16, 16384]");
 }
 
 }  // namespace
@@ -407,7 +410,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
                 s.material, s.grains, s.numerics);
   read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
                    s.equilibrium);
-  read_output(reader("output", {"directory", "timeseries_every", "progress_seconds"}), s.output);
+  read_output(reader("output", {"directory", "timeseries_every", "progress_seconds", "render", "render_width"}),
+              s.output);
   return s;
 }
 

@@ -94,6 +94,8 @@ struct OutputSpec {
   std::string directory = "cohdem_out";
   int timeseries_every = 1000;         // [output] timeseries_every: steps between rows >= 1
   double progress_seconds = 5.0;       // [output] progress_seconds: between progress lines, >= 0
+  bool render = false;                 // [output] render: a force-network PNG of every saved state
+  int render_width = 1600;             // [output] render_width: its width in pixels, 16..16384
 };
 
 struct Scene {

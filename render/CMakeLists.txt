@@ -1,6 +1,5 @@
 # Offscreen renderer (OSMesa core profile, FreeType labels, libpng). The picture description and
 # the renderer know nothing of the simulation; network_picture turns states into pictures.
-find_package(Freetype REQUIRED)
 add_library(cohdem_render STATIC
   geometry.cpp
   gl_renderer.cpp

@@ -38,7 +38,11 @@ void write_png(const std::string& path, const Image& image,
       fail(path, "libpng failed while writing");
     }
     png_init_io(png, file.f);
-    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
+    // Level 3 of 9: half the encoding time of the default for a few percent more bytes (the
+    // pictures are large areas of one colour).
+    png_set_compression_level(png, 3);
+    // The pictures are opaque: RGB, the rows' alpha bytes skipped.
+    png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                  PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
     std::vector<png_text> text(metadata.size());
     for (std::size_t k = 0; k < metadata.size(); ++k) {
@@ -48,6 +52,7 @@ void write_png(const std::string& path, const Image& image,
     }
     if (!text.empty()) png_set_text(png, info, text.data(), int(text.size()));
     png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);
     for (int y = 0; y < image.height; ++y) png_write_row(png, const_cast<png_bytep>(image.pixel(0, y)));
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);

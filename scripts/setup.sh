@@ -31,6 +31,7 @@ sudo_if() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 packages=(build-essential cmake pkg-config dpkg-dev xz-utils
   libeigen3-dev libsuitesparse-dev libfftw3-dev libosmesa6-dev libhdf5-dev libpng-dev
+  libfreetype-dev fonts-dejavu-core
   libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev python3-matplotlib python3-h5py python3-numpy)
 

@@ -323,7 +323,7 @@ class EquilibratedPacking : public ::testing::Test {
     Scene s = test::scene_of(
         "[material]\nF0 = 0\nmu_R = 0.005\ntangential_damping = 0.3\nrolling_damping = 0.3\n"
         "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n[sample]\nN = 200\nmc_sweeps = 20\n"
-        "[program]\nP_over_KN = 1e-4\nP_over_KN_max = 1e-4\nmoduli = true\n[output]\nprogress_seconds = 1e9\n");
+        "[program]\nP_over_KN = 1e-4\nP_over_KN_max = 1e-4\nmoduli = true\n[output]\nprogress_seconds = 1e9\nrender = true\nrender_width = 200\n");
     s.output.directory = dir.string();
     const SampleId id{SampleType::cohesionless, 1};
     const SampleOutcome out = run_sample(s, id, {});
@@ -335,6 +335,9 @@ class EquilibratedPacking : public ::testing::Test {
     EXPECT_FALSE(RunFile::has_moduli(path, 0));  // the fluid
     ASSERT_TRUE(RunFile::has_moduli(path, last));
     stored_ = new ModuliResult(RunFile::read_moduli(path, last));
+    // [output] render: a picture of every saved state beside the run file.
+    EXPECT_TRUE(std::filesystem::exists(path.substr(0, path.size() - 3) + "_00000.png"));
+    EXPECT_TRUE(std::filesystem::exists(path.substr(0, path.size() - 3) + "_0000" + std::to_string(last) + ".png"));
     params_ = new ContactParams(s.contact_params());
     std::filesystem::remove_all(dir);
   }
