@@ -1,6 +1,7 @@
 #pragma once
 // Subcommands of the cohdem program. Each returns the process exit status.
 #include <string>
+#include <vector>
 
 namespace cohdem::app {
 
@@ -35,6 +36,17 @@ struct RenderOptionsCli {
 };
 // Exit status 0, or 2 with a message naming the problem.
 int render_command(const RenderOptionsCli& options);
+
+struct AnalyzeOptionsCli {
+  std::vector<std::string> files;
+  double mesh_per_a = 8;
+  int supersampling = 4;
+  int bins = 40;
+  bool write = true;
+};
+int analyze_command(const AnalyzeOptionsCli& options);
+// Runs scripts/plot_run.py; its exit status (2 for bad input).
+int plot_command(const std::vector<std::string>& files, const std::string& directory);
 
 struct BenchOptions {
   std::string data_dir;       // LAMMPS data files of ../shared/peers/lammps/data

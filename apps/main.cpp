@@ -72,6 +72,25 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--samples", render.samples, "multisampling (antialiasing) samples")->check(CLI::Range(1, 32));
   render_cmd->callback([&] { status = render_command(render); });
 
+  AnalyzeOptionsCli analyze;
+  auto* analyze_cmd = app.add_subcommand("analyze", "measurements of SPEC section 7 on the equilibrium states of run files");
+  analyze_cmd->add_option("files", analyze.files, "run files (HDF5); several: the fit's sample-to-sample scatter too")
+      ->required();
+  analyze_cmd->add_option("--mesh-per-a", analyze.mesh_per_a, "indicator mesh cells per diameter a")
+      ->check(CLI::PositiveNumber);
+  analyze_cmd->add_option("--supersampling", analyze.supersampling, "s x s points per mesh cell")
+      ->check(CLI::Range(1, 64));
+  analyze_cmd->add_option("--bins", analyze.bins, "bins of the force distributions")->check(CLI::Range(1, 100000));
+  analyze_cmd->add_flag("!--no-write", analyze.write, "print only, leave the files untouched");
+  analyze_cmd->callback([&] { status = analyze_command(analyze); });
+
+  std::vector<std::string> plot_files;
+  std::string plot_dir;
+  auto* plot_cmd = app.add_subcommand("plot", "plots (PNG) of analysed run files: Phi(P*), the fit, z, P(F_N), I(k), moduli");
+  plot_cmd->add_option("files", plot_files, "run files analysed by cohdem analyze")->required();
+  plot_cmd->add_option("-o,--output", plot_dir, "folder of the PNG files")->required();
+  plot_cmd->callback([&] { status = plot_command(plot_files, plot_dir); });
+
   ModuliOptionsCli moduli;
   auto* moduli_cmd = app.add_subcommand("moduli", "elastic moduli of the equilibrium states of a run file");
   moduli_cmd->add_option("file", moduli.file, "run file (HDF5); the results are written into it")->required();

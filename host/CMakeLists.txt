@@ -11,6 +11,12 @@ add_library(cohdem_host STATIC
   run_file.cpp
   run_file_moduli.cpp
   elastic_network.cpp
+  rattlers.cpp
+  state_analysis.cpp
+  density_field.cpp
+  consolidation_fit.cpp
+  run_file_analysis.cpp
+  run_analysis.cpp
   stiffness_matrix.cpp
   cholmod_solver.cpp
   moduli.cpp
@@ -22,3 +28,5 @@ add_library(cohdem_host STATIC
 target_link_libraries(cohdem_host PUBLIC cohdem_kernels cohdem_render cohdem::hdf5 tomlplusplus::tomlplusplus
   Eigen3::Eigen cohdem::cholmod PkgConfig::FFTW3 fmt::fmt)
 target_compile_options(cohdem_host PRIVATE ${COHDEM_WARNINGS})
+# The plot script is run from the source tree.
+target_compile_definitions(cohdem_host PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

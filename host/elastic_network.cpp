@@ -2,34 +2,13 @@
 
 #include <cmath>
 
+#include "host/rattlers.hpp"
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
 namespace {
 
 constexpr double kThresholdMargin = 1e-9;  // relative: a clipped force sits at its bound to rounding
-
-// Rattlers of a cohesionless state: disks with fewer than two force-carrying bonds, found
-// iteratively as their removal unloads their neighbours' bonds.
-std::vector<bool> find_rattlers(const std::vector<Bond>& bonds, int n, double zero_force) {
-  std::vector<bool> rattler(n, false);
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::vector<int> carrying(n, 0);
-    for (const Bond& b : bonds) {
-      if (std::abs(b.f_n) <= zero_force || rattler[b.i] || rattler[b.j]) continue;
-      ++carrying[b.i];
-      ++carrying[b.j];
-    }
-    for (int k = 0; k < n; ++k) {
-      if (!rattler[k] && carrying[k] < 2) {
-        rattler[k] = true;
-        changed = true;
-      }
-    }
-  }
-  return rattler;
-}
 
 }  // namespace
 
@@ -83,7 +62,8 @@ ElasticNetwork elastic_network(const SystemState& state, const ContactParams& pa
   }
 
   const std::vector<bool> rattler =
-      params.f0 > 0.0 ? std::vector<bool>(net.disk_count, false) : find_rattlers(all, net.disk_count, zero_force);
+      params.f0 > 0.0 ? std::vector<bool>(net.disk_count, false)
+                      : find_rattlers(c.i, c.j, c.normal_force, net.disk_count, zero_force);
   net.active.assign(net.disk_count, -1);
   for (int k = 0; k < net.disk_count; ++k)
     if (!rattler[k]) net.active[k] = net.active_count++;

@@ -11,6 +11,7 @@
 #include "host/run_file.hpp"
 #include "host/simulation.hpp"
 #include "host/state_moduli.hpp"
+#include "host/run_analysis.hpp"
 #include "host/state_picture.hpp"
 
 namespace cohdem {
@@ -197,6 +198,13 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
     state = std::move(rec.state);
   }
   out.complete = true;
+  if (scene.analysis.at_end) {
+    const auto analysis_start = Clock::now();
+    analyze_run(path, scene.analysis, true);
+    const std::string plots = path.substr(0, path.size() - 3) + "_plots";
+    if (plot_runs({path}, plots) != 0) out.message = "the plots failed (scripts/plot_run.py): see above";
+    out.output_seconds += seconds_since(analysis_start);
+  }
   return out;
 }
 

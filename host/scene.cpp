@@ -358,6 +358,13 @@ void read_output(const TableReader& r, OutputSpec& o) {
   r.require(o.render_width <= 16384, "render_width", o.render_width, "[16, 16384]");
 }
 
+void read_analysis(const TableReader& r, AnalysisSpec& a) {
+  r.boolean("at_end", a.at_end);
+  r.positive("mesh_per_a", a.mesh_per_a);
+  r.count("supersampling", a.supersampling, 1);
+  r.count("histogram_bins", a.histogram_bins, 1);
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& toml_text, const std::string& source_name) {
@@ -370,14 +377,14 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
                                  source_name, at.line, at.column, e.description()));
   }
   static constexpr const char* kTables[] = {"material", "grains", "sample", "program",
-                                            "numerics", "equilibrium", "output"};
+                                            "numerics", "equilibrium", "output", "analysis"};
   for (auto&& [key, node] : root) {
     bool known = false;
     for (const char* t : kTables) known = known || key.str() == t;
     if (!known)
       throw SceneError(fmt::format(
           "scene {}: unknown {} '{}' (allowed tables: [material] [grains] [sample] [program] "
-          "[numerics] [equilibrium] [output])",
+          "[numerics] [equilibrium] [output] [analysis])",
           source_name, node.is_table() ? "table" : "key", key.str()));
   }
 
@@ -412,6 +419,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
                    s.equilibrium);
   read_output(reader("output", {"directory", "timeseries_every", "progress_seconds", "render", "render_width"}),
               s.output);
+  read_analysis(reader("analysis", {"at_end", "mesh_per_a", "supersampling", "histogram_bins"}), s.analysis);
   return s;
 }
 

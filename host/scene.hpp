@@ -98,6 +98,14 @@ struct OutputSpec {
   int render_width = 1600;             // [output] render_width: its width in pixels, 16..16384
 };
 
+// [analysis]: the measurements of SPEC section 7 (cohdem analyze, cohdem plot).
+struct AnalysisSpec {
+  bool at_end = false;       // [analysis] at_end: analyze and plot each sample when it completes
+  double mesh_per_a = 8;     // [analysis] mesh_per_a > 0: indicator mesh cells per diameter a
+  int supersampling = 4;     // [analysis] supersampling >= 1: s x s points per mesh cell
+  int histogram_bins = 40;   // [analysis] histogram_bins >= 1: force distributions
+};
+
 struct Scene {
   std::string text;    // the TOML source, stored with every output
   std::string source;  // file name, for messages
@@ -108,6 +116,7 @@ struct Scene {
   NumericsSpec numerics;
   EquilibriumSpec equilibrium;
   OutputSpec output;
+  AnalysisSpec analysis;
 
   // Derived quantities.
   ContactParams contact_params() const;

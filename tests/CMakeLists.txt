@@ -43,6 +43,7 @@ if(NOT COHDEM_CUDA)
   cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_host)
   cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host)
   cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)
+  cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host)
 
   # The default scene, shortened, through the command-line program.
   add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh

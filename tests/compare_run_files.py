@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Exit 0 when two run files hold the same states, bit for bit (wall-clock times aside)."""
+"""Exit 0 when two run files hold the same states, bit for bit (wall-clock times aside: the
+attributes wall_seconds and *_seconds)."""
 import sys
 
 import h5py
@@ -10,7 +11,7 @@ IGNORED = {"wall_seconds"}
 
 def items(group, prefix=""):
     for name, attr in group.attrs.items():
-        if name not in IGNORED:
+        if name not in IGNORED and not name.endswith("_seconds"):
             yield prefix + "@" + name, attr
     for name, obj in group.items():
         path = prefix + "/" + name

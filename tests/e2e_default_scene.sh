@@ -33,6 +33,19 @@ grep -q '^\[run\] sample 1/1 type2_s1 | state ' progress.log || { echo "FAIL: no
 cat info.log
 grep -Eq '^ +3 compression P\*=0.01 .* yes +1 1 1 1$' info.log || { echo "FAIL: info does not list the state at P*=0.01"; exit 1; }
 grep -q '^type2,5,decompression,0.01,1,1,' out/default/campaign.csv || { cat out/default/campaign.csv; echo "FAIL: campaign summary"; exit 1; }
+# [analysis] at_end: the analysis stored in the run file and the plots beside it.
+for png in phi_vs_pressure coordination force_distribution scattering_function moduli; do
+  [ -s out/default/type2_s1_plots/$png.png ] || { ls out/default/type2_s1_plots; echo "FAIL: no plot $png"; exit 1; }
+done
+"$py" -c "
+import h5py, sys
+s = h5py.File(sys.argv[1])['states']
+a = [k for k in s if 'analysis' in s[k]]
+assert len(a) == 4, a  # P*=0 and the three program states
+assert abs(s[a[1]]['analysis'].attrs['phi_mesh'] - s[a[1]]['analysis'].attrs['phi']) < 5e-3
+" $file || { echo "FAIL: analysis in the run file"; exit 1; }
+"$cohdem" analyze --no-write $file > analyze.log || { cat analyze.log; echo "FAIL: analyze"; exit 1; }
+grep -q "too few compression states" analyze.log || { cat analyze.log; echo "FAIL: the short run cannot be fitted"; exit 1; }
 
 "$cohdem" run short.toml > again.log
 grep -q 'already complete' again.log || { cat again.log; echo "FAIL: a finished run was redone"; exit 1; }
@@ -58,9 +71,9 @@ grep -q "resumed from state $((n - 1))" run2.log || { cat run2.log; echo "FAIL: 
 cd ..
 
 # Moduli of every equilibrium state, written into the run file; a bad index names the range.
+before=$(md5sum < $file)
 "$cohdem" moduli --state 3 --no-write $file > moduli_dry.log 2>&1 || { cat moduli_dry.log; echo "FAIL: moduli --no-write"; exit 1; }
-"$py" -c "import h5py,sys; sys.exit('moduli' in h5py.File(sys.argv[1])['states/00003'])" $file \
-  || { echo "FAIL: --no-write wrote moduli"; exit 1; }
+[ "$(md5sum < $file)" = "$before" ] || { echo "FAIL: --no-write changed the file"; exit 1; }
 set +e
 "$cohdem" moduli $file > moduli.log 2>&1
 status=$?

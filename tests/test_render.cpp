@@ -10,6 +10,7 @@
 #include "render/gl_renderer.hpp"
 #include "render/network_picture.hpp"
 #include "render/png_writer.hpp"
+#include "state_builder.hpp"
 
 namespace cohdem {
 namespace {
@@ -18,26 +19,11 @@ namespace fs = std::filesystem;
 using render::Image;
 using render::Picture;
 
-// Disks (reduced x, y, diameter) in an L x L cell and the given pairs (i, j, F_N; F_N = 0 for
-// a distant pair at rest is still a contact here: state 2).
+// Disks (reduced x, y, diameter) in an L x L cell and contacts (i, j, F_N).
 SystemState small_state(double l, const std::vector<std::array<double, 3>>& disks,
                         const std::vector<std::tuple<int, int, double>>& pairs) {
-  SystemState st;
-  st.cell.length[0] = st.cell.length[1] = l;
-  st.particles.resize(int(disks.size()));
-  for (std::size_t k = 0; k < disks.size(); ++k) {
-    st.particles.sx[k] = disks[k][0];
-    st.particles.sy[k] = disks[k][1];
-    st.particles.diameter[k] = disks[k][2];
-  }
-  for (const auto& [i, j, f] : pairs) {
-    st.contacts.i.push_back(i);
-    st.contacts.j.push_back(j);
-    st.contacts.state.push_back(kContact);
-    st.contacts.normal_force.push_back(f);
-    st.contacts.tangential_force.push_back(0);
-    st.contacts.rolling_moment.push_back(0);
-  }
+  SystemState st = test::disks_in_cell(l, disks, true);
+  for (const auto& [i, j, f] : pairs) test::add_pair(st, i, j, f);
   return st;
 }
 

@@ -1,0 +1,88 @@
+// `cohdem analyze RUN.h5 ...`: the measurements of SPEC section 7 on every equilibrium state,
+// stored back into each run file, a table per run, the consolidation-curve fit per run and, for
+// several runs, its mean and sample-to-sample scatter. `cohdem plot`: the plots.
+#include <fmt/core.h>
+
+#include <cmath>
+#include <exception>
+
+#include "commands.hpp"
+#include "host/run_analysis.hpp"
+
+namespace cohdem::app {
+namespace {
+
+void print_run(const std::string& path, const RunAnalysis& a) {
+  fmt::print("{}: {} equilibrium states\n", path, a.states.size());
+  fmt::print("{:>5} {:<26} {:>9} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6} {:>6} {:>6} {:>9} {:>9} {:>15} {:>7} {:>13} "
+             "{:>11} {:>7}\n",
+             "state", "label", a.pressure_name, "Phi", "z", "z+", "z-", "z0", "dist", "x22", "x0", "z*", "<F_N>",
+             "7piaP/9zF", "kept/lost/new", "Phi_m", "d_F", "xi", "xi'");
+  for (std::size_t q = 0; q < a.states.size(); ++q) {
+    const auto& [k, s] = a.states[q];
+    const auto& f = s.density.fit;
+    fmt::print("{:>5} {:<26} {:>9.4g} {:>7.4f} {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f} {:>5} {:>6.3f} {:>6.3f} {:>6.3f} "
+               "{:>9.4g} {:>9.4g} {:>15} {:>7.4f} {:>13} {:>11} {:>7.3g}\n",
+               k, a.labels[q], s.pressure_reduced, s.phi, s.z, s.z_plus, s.z_minus, s.z_zero, s.distant, s.x22, s.x0,
+               s.z_star, s.mean_fn, s.mean_fn_predicted,
+               s.changes.maintained < 0 ? std::string("-")
+                                        : fmt::format("{}/{}/{}", s.changes.maintained, s.changes.destroyed, s.changes.created),
+               s.density.phi_mesh, std::isnan(f.d_f) ? std::string("-") : fmt::format("{:.3f}+-{:.3f}", f.d_f, f.d_f_error),
+               std::isnan(f.xi) ? std::string("-") : fmt::format("{:.3g}+-{:.2g}", f.xi, f.xi_error), s.density.pores.xi_prime);
+  }
+  const ConsolidationFit& c = a.fit;
+  if (c.points == 0) {
+    fmt::print("consolidation fit: too few compression states (needs 5 from P0 on)\n");
+  } else {
+    fmt::print("consolidation fit ({} states from {}0 = {:.4g}, Phi0 = {:.4f}{}): lambda = {:.5f} +- {:.5f}, "
+               "Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, {}1 = {:.4g}, rms(1/Phi) = {:.2g}\n",
+               c.points, a.pressure_name.substr(0, 1), c.p0, c.phi0, c.converged ? "" : ", NOT converged", c.lambda,
+               c.lambda_error, c.phi_m, c.phi_m_error, c.alpha, c.alpha_error, a.pressure_name.substr(0, 1), c.p1, c.rms);
+  }
+}
+
+// Mean and sample standard deviation of one fitted parameter over the runs.
+std::pair<double, double> spread(const std::vector<RunAnalysis>& runs, double ConsolidationFit::*member) {
+  std::vector<double> v;
+  for (const RunAnalysis& r : runs)
+    if (r.fit.points > 0) v.push_back(r.fit.*member);
+  if (v.empty()) return {NAN, NAN};
+  double mean = 0, var = 0;
+  for (double x : v) mean += x / v.size();
+  for (double x : v) var += (x - mean) * (x - mean) / std::max<std::size_t>(1, v.size() - 1);
+  return {mean, v.size() > 1 ? std::sqrt(var) : NAN};
+}
+
+}  // namespace
+
+int analyze_command(const AnalyzeOptionsCli& o) {
+  try {
+    std::vector<RunAnalysis> runs;
+    for (const std::string& file : o.files) {
+      AnalysisSpec spec;
+      spec.mesh_per_a = o.mesh_per_a;
+      spec.supersampling = o.supersampling;
+      spec.histogram_bins = o.bins;
+      runs.push_back(analyze_run(file, spec, o.write));
+      print_run(file, runs.back());
+    }
+    if (runs.size() > 1) {
+      const auto [l, dl] = spread(runs, &ConsolidationFit::lambda);
+      const auto [m, dm] = spread(runs, &ConsolidationFit::phi_m);
+      const auto [al, dal] = spread(runs, &ConsolidationFit::alpha);
+      fmt::print("campaign of {} runs: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f} "
+                 "(mean +- sample-to-sample standard deviation)\n",
+                 runs.size(), l, dl, m, dm, al, dal);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "cohdem: {}\n", e.what());
+    return 2;
+  }
+}
+
+int plot_command(const std::vector<std::string>& files, const std::string& directory) {
+  return plot_runs(files, directory);
+}
+
+}  // namespace cohdem::app

@@ -1,0 +1,29 @@
+#pragma once
+// The analysis of a whole run file: every equilibrium state measured (state_analysis.hpp), the
+// consolidation curve of its compression branch fitted, both stored back into the file.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "host/analysis_file.hpp"
+#include "host/scene.hpp"
+
+namespace cohdem {
+
+struct RunAnalysis {
+  std::vector<std::pair<int, StateAnalysis>> states;  // (state index, its analysis)
+  std::vector<std::string> labels;                     // of those states
+  ConsolidationFit fit;                                // not converged when too few states
+  std::string pressure_name;
+};
+
+// The analysis settings of a scene (mesh, histogram bins, tolerances).
+AnalysisSettings analysis_settings(const Scene& scene, double pressure);
+
+// `write`: store the results in the file (crash-safe).
+RunAnalysis analyze_run(const std::string& path, const AnalysisSpec& spec, bool write);
+
+// Runs scripts/plot_run.py (matplotlib) on run files; returns its exit status.
+int plot_runs(const std::vector<std::string>& run_files, const std::string& directory);
+
+}  // namespace cohdem

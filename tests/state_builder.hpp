@@ -1,0 +1,34 @@
+#pragma once
+// Hand-built states for the host-layer tests: disks in a square cell and pairs with given forces.
+#include <array>
+#include <vector>
+
+#include "host/system_state.hpp"
+#include "kernels/contact_law.hpp"
+
+namespace cohdem::test {
+
+// Disks (x, y, diameter) in an l x l cell; `reduced`: x and y are given in [0, 1).
+inline SystemState disks_in_cell(double l, const std::vector<std::array<double, 3>>& disks, bool reduced) {
+  SystemState st;
+  st.cell.length[0] = st.cell.length[1] = l;
+  st.particles.resize(int(disks.size()));
+  for (std::size_t k = 0; k < disks.size(); ++k) {
+    st.particles.sx[k] = reduced ? disks[k][0] : disks[k][0] / l;
+    st.particles.sy[k] = reduced ? disks[k][1] : disks[k][1] / l;
+    st.particles.diameter[k] = disks[k][2];
+  }
+  return st;
+}
+
+// A pair (i < j, in (i, j) order) with normal force f and no history.
+inline void add_pair(SystemState& st, int i, int j, double f, unsigned char state = kContact) {
+  st.contacts.i.push_back(i);
+  st.contacts.j.push_back(j);
+  st.contacts.state.push_back(state);
+  st.contacts.normal_force.push_back(f);
+  st.contacts.tangential_force.push_back(0);
+  st.contacts.rolling_moment.push_back(0);
+}
+
+}  // namespace cohdem::test
