@@ -55,9 +55,9 @@ struct BenchOptions {
   std::string threads = "1,2";
   int steps = 20000;
   bool moduli = false;        // the moduli benchmark instead of the step kernels
-  std::string moduli_sizes = "1400,5600,10976,98784";
+  std::string moduli_sizes = "1400,5600,10976,98784,113400";
   bool render = false;        // the rendering benchmark instead
-  std::string render_sizes = "10976,98784";
+  std::string render_sizes = "10976,98784,113400";
   int render_width = 2048;
   // Child mode: one measurement in this process.
   bool child = false;

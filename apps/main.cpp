@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
 #if defined(COHDEM_WITH_HOST)
   bench_cmd->add_flag("--moduli", bench.moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
   bench_cmd->add_option("--moduli-sizes", bench.moduli_sizes, "comma-separated N of the moduli benchmark "
-                        "(peer states; 98784 = the 10976 one tiled 3 x 3)");
+                        "(peer states; 98784 and 113400: the 10976 one tiled 3 x 3, the 1400 one 9 x 9)");
   bench_cmd->add_flag("--render", bench.render, "time the force-network pictures instead");
   bench_cmd->add_option("--render-sizes", bench.render_sizes, "comma-separated N of the rendering benchmark");
   bench_cmd->add_option("--render-width", bench.render_width, "picture width in pixels")->check(CLI::Range(16, 16384));

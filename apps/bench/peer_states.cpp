@@ -31,6 +31,7 @@ PeerState tiled(const PeerState& peer, int tiles) {
 
 PeerState peer_state_a(const std::string& dir, int n) {
   if (n == 98784) return tiled(read_lammps_data(dir + "/stateA_10976.data"), 3);
+  if (n == 113400) return tiled(read_lammps_data(dir + "/stateA_1400.data"), 9);
   return read_lammps_data(dir + "/stateA_" + std::to_string(n) + ".data");
 }
 
