@@ -143,7 +143,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 prints the message (or the help); a bad command line exits 2, like any bad input.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   return status;
 }

@@ -97,6 +97,13 @@ set +e
 status=$?
 set -e
 [ $status = 2 ] && grep -q "out of range" moduli_bad.log || { cat moduli_bad.log; echo "FAIL: bad state index"; exit 1; }
+# A picture of the last state, and a bad size refused with exit status 2 and the option named.
+"$cohdem" render $file --width 400 -o last.png > render.log 2>&1 && [ -s last.png ] || { cat render.log; echo "FAIL: render"; exit 1; }
+set +e
+"$cohdem" render $file --width 0 -o zero.png > render_bad.log 2>&1
+status=$?
+set -e
+[ $status = 2 ] && grep -q -- "--width" render_bad.log && [ ! -e zero.png ] || { cat render_bad.log; echo "FAIL: bad size"; exit 1; }
 
 sed -e 's/^e_N = 0.015/e_N = 1.5/' -e 's|out/default|out/bad|' short.toml > bad.toml
 set +e
