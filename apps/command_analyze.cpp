@@ -23,8 +23,8 @@ void print_run(const std::string& path, const RunAnalysis& a) {
     const auto& f = s.density.fit;
     fmt::print("{:>5} {:<26} {:>9.4g} {:>7.4f} {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f} {:>5} {:>6.3f} {:>6.3f} {:>6.3f} "
                "{:>9.4g} {:>9.4g} {:>15} {:>7.4f} {:>13} {:>11} {:>7.3g}\n",
-               k, a.labels[q], s.pressure_reduced, s.phi, s.z, s.z_plus, s.z_minus, s.z_zero, s.distant, s.x22, s.x0,
-               s.z_star, s.mean_fn, s.mean_fn_predicted,
+               k, a.labels[q], s.pressure_reduced, s.summary.phi, s.summary.z, s.summary.z_plus, s.summary.z_minus,
+               s.summary.z_zero, s.summary.distant, s.x22, s.x0, s.z_star, s.mean_fn, s.mean_fn_predicted,
                s.changes.maintained < 0 ? std::string("-")
                                         : fmt::format("{}/{}/{}", s.changes.maintained, s.changes.destroyed, s.changes.created),
                s.density.phi_mesh, std::isnan(f.d_f) ? std::string("-") : fmt::format("{:.3f}+-{:.3f}", f.d_f, f.d_f_error),

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "host/loading_program.hpp"
 #include "host/rattlers.hpp"
 #include "kernels/periodic_cell.hpp"
 
@@ -24,10 +25,9 @@ ElasticNetwork elastic_network(const SystemState& state, const ContactParams& pa
   net.k_n = params.k_n;
   net.k_t = params.k_t;
   net.k_r = net.rolling ? params.k_r : 0.0;
-  double disk_area = 0;
-  for (double d : p.diameter) disk_area += M_PI * d * d / 4;
-  net.phi = disk_area / net.area;
-  net.z = net.disk_count > 0 ? 2.0 * c.size() / net.disk_count : 0.0;
+  const StateSummary summary = summarize(state, zero_force);
+  net.phi = summary.phi;
+  net.z = summary.z;
 
   PeriodicCell cell;
   cell.length[0] = net.length[0];

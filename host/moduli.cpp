@@ -37,8 +37,7 @@ int bonds_for_95_percent(std::vector<double> energy) {
   return count;
 }
 
-}  // namespace
-
+// Voigt and Reuss estimates of a network (SPEC section 7; averages over every bond).
 void fill_estimates(const ElasticNetwork& net, ModuliResult& r) {
   r.bulk_voigt = 55.0 * net.z * net.phi * net.k_n / (112.0 * M_PI);
   r.shear_voigt = (net.k_n + net.k_t) / (2.0 * net.k_n) * r.bulk_voigt;
@@ -52,6 +51,8 @@ void fill_estimates(const ElasticNetwork& net, ModuliResult& r) {
   r.z2 = n > 0 && fn != 0 ? (moment2 / n) / ((fn / n) * (fn / n)) : INFINITY;
   r.bulk_reuss = 27.0 * net.z * net.phi * net.k_n / (56.0 * M_PI * r.z2);
 }
+
+}  // namespace
 
 ModuliResult compute_moduli(const ElasticNetwork& net, const ModuliOptions& options) {
   ModuliResult r;

@@ -12,9 +12,6 @@ struct ModuliOptions {
   double pivot_tolerance = 1e-12; // a pivot below this fraction of its diagonal entry: a zero mode
 };
 
-// Voigt and Reuss estimates of a network (SPEC section 7; averages over every bond).
-void fill_estimates(const ElasticNetwork& net, ModuliResult& r);
-
 ModuliResult compute_moduli(const ElasticNetwork& net, const ModuliOptions& options);
 
 }  // namespace cohdem

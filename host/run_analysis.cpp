@@ -42,7 +42,7 @@ RunAnalysis analyze_run(const std::string& path, const AnalysisSpec& spec, bool 
       if (r.label.rfind("compression", 0) == 0 && a.pressure_reduced > 0 &&
           (pressures.empty() || a.pressure_reduced > pressures.back())) {
         pressures.push_back(a.pressure_reduced);
-        phis.push_back(a.phi);
+        phis.push_back(a.summary.phi);
       }
       out.states.emplace_back(k, a);
       out.labels.push_back(r.label);

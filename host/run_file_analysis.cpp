@@ -15,15 +15,15 @@ void write_state_analysis(const Io& io, hid_t state, const StateAnalysis& a, con
   replace_group(io, state, "analysis");
   Handle g = create_group(io, state, "analysis");
   const std::pair<const char*, double> scalars[] = {
-      {"pressure_reduced", a.pressure_reduced}, {"phi", a.phi}, {"z", a.z}, {"z_plus", a.z_plus},
-      {"z_minus", a.z_minus}, {"z_zero", a.z_zero}, {"x22", a.x22}, {"x0", a.x0}, {"z_star", a.z_star},
+      {"pressure_reduced", a.pressure_reduced}, {"phi", a.summary.phi}, {"z", a.summary.z},
+      {"z_plus", a.summary.z_plus}, {"z_minus", a.summary.z_minus}, {"z_zero", a.summary.z_zero}, {"x22", a.x22}, {"x0", a.x0}, {"z_star", a.z_star},
       {"mean_fn", a.mean_fn}, {"mean_fn_predicted", a.mean_fn_predicted}, {"phi_mesh", a.density.phi_mesh},
       {"d_F", a.density.fit.d_f}, {"d_F_error", a.density.fit.d_f_error}, {"xi", a.density.fit.xi},
       {"xi_error", a.density.fit.xi_error}, {"xi_pores", a.density.pores.xi_prime},
       {"I_fit_prefactor", a.density.fit.prefactor}};
   for (const auto& [name, value] : scalars) write_attr(io, g, name, &value);
   const std::pair<const char*, int> counts[] = {
-      {"distant", a.distant}, {"rattlers", a.rattlers}, {"maintained", a.changes.maintained},
+      {"distant", a.summary.distant}, {"rattlers", a.rattlers}, {"maintained", a.changes.maintained},
       {"destroyed", a.changes.destroyed}, {"created", a.changes.created}, {"mesh", a.density.nx},
       {"pores", a.density.pores.count}, {"percolating_pores", a.density.pores.percolating}};
   for (const auto& [name, value] : counts) write_attr(io, g, name, &value);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "host/loading_program.hpp"
 #include "host/rattlers.hpp"
 #include "kernels/contact_law.hpp"
 
@@ -45,27 +46,14 @@ StateAnalysis analyze_state(const SystemState& st, const SystemState* previous, 
   StateAnalysis r;
   const int n = st.particles.size();
   const ContactSnapshot& c = st.contacts;
-  const double area = st.cell.length[0] * st.cell.length[1];
-  double disk_area = 0;
-  for (double d : st.particles.diameter) disk_area += M_PI * d * d / 4;
   r.pressure_reduced = s.pressure_reduced;
-  r.phi = disk_area / area;
+  r.summary = summarize(st, s.zero_force);
   std::vector<int> coordination(n, 0);
-  int plus = 0, minus = 0, zero = 0;
   double sum_fn = 0;
   for (int q = 0; q < c.size(); ++q) {
-    const double f = c.normal_force[q];
-    (f > s.zero_force ? plus : f < -s.zero_force ? minus : zero) += 1;
-    if (!(c.state[q] & kContact)) ++r.distant;
     ++coordination[c.i[q]];
     ++coordination[c.j[q]];
-    sum_fn += f;
-  }
-  if (n > 0) {
-    r.z = 2.0 * c.size() / n;
-    r.z_plus = 2.0 * plus / n;
-    r.z_minus = 2.0 * minus / n;
-    r.z_zero = 2.0 * zero / n;
+    sum_fn += c.normal_force[q];
   }
   int pairs22 = 0;
   for (int q = 0; q < c.size(); ++q) pairs22 += coordination[c.i[q]] == 2 && coordination[c.j[q]] == 2;
@@ -74,12 +62,13 @@ StateAnalysis analyze_state(const SystemState& st, const SystemState* previous, 
     const std::vector<bool> rattler = find_rattlers(c.i, c.j, c.normal_force, n, s.zero_force);
     r.rattlers = int(std::count(rattler.begin(), rattler.end(), true));
     r.x0 = double(r.rattlers) / n;
-    r.z_star = r.x0 < 1 ? r.z / (1 - r.x0) : NAN;
+    r.z_star = r.x0 < 1 ? r.summary.z / (1 - r.x0) : NAN;
   } else {
-    r.z_star = r.z;
+    r.z_star = r.summary.z;
   }
   r.mean_fn = c.size() > 0 ? sum_fn / c.size() : NAN;
-  r.mean_fn_predicted = r.z > 0 ? 7 * M_PI * s.d_max * st.pressure / (9 * r.z * r.phi) : NAN;
+  const StateSummary& m = r.summary;
+  r.mean_fn_predicted = m.z > 0 ? 7 * M_PI * s.d_max * st.pressure / (9 * m.z * m.phi) : NAN;
   const double unit = s.f0 > 0 ? s.f0 : st.pressure * s.d_max;
   std::vector<double> in_f0, over_p;
   for (double f : c.normal_force) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "host/density_field.hpp"
+#include "host/run_file.hpp"
 #include "host/system_state.hpp"
 
 namespace cohdem {
@@ -25,8 +26,7 @@ ContactChanges contact_changes(const ContactSnapshot& before, const ContactSnaps
 
 struct StateAnalysis {
   double pressure_reduced = 0;  // P* (or P / K_N without adhesion)
-  double phi = 0, z = 0, z_plus = 0, z_minus = 0, z_zero = 0;
-  int distant = 0;
+  StateSummary summary;         // Phi, z, z+, z-, z0, distant pairs (loading_program.hpp)
   double x22 = 0;               // fraction of contacts between two disks of coordination 2
   int rattlers = 0;             // cohesionless states only (else 0)
   double x0 = 0, z_star = 0;    // rattler fraction, backbone coordination z / (1 - x0)

@@ -48,7 +48,12 @@ Eigen::SparseMatrix<double> stiffness_matrix(const ElasticNetwork& net, const St
   std::vector<Eigen::Matrix<double, 3, 2>> to_strain(net.active_count, Eigen::Matrix<double, 3, 2>::Zero());
   Eigen::Matrix2d strains = Eigen::Matrix2d::Zero();
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(9 * net.bonds.size() + 9 * net.active_count + 3);
+  triplets.reserve(9 * net.bonds.size() + 9 * net.active_count + 5);
+  // The pinned translation (disk 0's dofs 0 and 1) keeps only the K_N put on its diagonal below.
+  const bool pin = options.pin_translations && net.active_count > 0;
+  const auto add = [&](int row, int col, double v) {
+    if (!(pin && (row < 2 || col < 2))) triplets.emplace_back(row, col, v);
+  };
   for (const Bond& b : net.bonds) {
     const BondRows r = rows_of(b);
     Eigen::Matrix<double, 8, 8> k = b.k_n * r.normal.transpose() * r.normal +
@@ -62,26 +67,20 @@ Eigen::SparseMatrix<double> stiffness_matrix(const ElasticNetwork& net, const St
     to_strain[aj] += k.block<3, 2>(3, 6);
     strains += k.block<2, 2>(6, 6);
     for (int a = 0; a < 3; ++a)
-      for (int c = 0; c < 3; ++c) triplets.emplace_back(dof_of(ai, a), dof_of(aj, c), k(a, 3 + c));
+      for (int c = 0; c < 3; ++c) add(dof_of(ai, a), dof_of(aj, c), k(a, 3 + c));
   }
   for (int d = 0; d < net.active_count; ++d) {
     for (int a = 0; a < 3; ++a) {
-      for (int c = a; c < 3; ++c) triplets.emplace_back(dof_of(d, a), dof_of(d, c), own[d](a, c));
-      for (int e = 0; e < 2; ++e) triplets.emplace_back(dof_of(d, a), strain_dof(net, e), to_strain[d](a, e));
+      for (int c = a; c < 3; ++c) add(dof_of(d, a), dof_of(d, c), own[d](a, c));
+      for (int e = 0; e < 2; ++e) add(dof_of(d, a), strain_dof(net, e), to_strain[d](a, e));
     }
   }
   for (int a = 0; a < 2; ++a)
-    for (int c = a; c < 2; ++c) triplets.emplace_back(strain_dof(net, a), strain_dof(net, c), strains(a, c));
+    for (int c = a; c < 2; ++c) add(strain_dof(net, a), strain_dof(net, c), strains(a, c));
 
-  if (options.pin_translations && net.active_count > 0) {
-    const auto pinned = [](int dof) { return dof == 0 || dof == 1; };  // disk 0's translation
-    std::vector<Eigen::Triplet<double>> kept;
-    kept.reserve(triplets.size() + 2);
-    for (const auto& t : triplets)
-      if (!pinned(t.row()) && !pinned(t.col())) kept.push_back(t);
-    kept.emplace_back(0, 0, net.k_n);
-    kept.emplace_back(1, 1, net.k_n);
-    triplets.swap(kept);
+  if (pin) {
+    triplets.emplace_back(0, 0, net.k_n);
+    triplets.emplace_back(1, 1, net.k_n);
   }
   Eigen::SparseMatrix<double> k(n, n);
   k.setFromTriplets(triplets.begin(), triplets.end());

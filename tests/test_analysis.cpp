@@ -145,24 +145,24 @@ TEST(Structure, CoordinationRattlersAndX22OnAHandBuiltState) {
   s.zero_force = 1e-9;
   s.f0 = 0;  // cohesionless: rattlers searched
   const StateAnalysis a = analyze_state(st, nullptr, s);
-  EXPECT_DOUBLE_EQ(a.z, 2.0 * 6 / 5);
-  EXPECT_DOUBLE_EQ(a.z_plus, 2.0 * 4 / 5);
-  EXPECT_DOUBLE_EQ(a.z_minus, 2.0 * 1 / 5);
-  EXPECT_DOUBLE_EQ(a.z_zero, 2.0 * 1 / 5);
-  EXPECT_EQ(a.distant, 1);
+  EXPECT_DOUBLE_EQ(a.summary.z, 2.0 * 6 / 5);
+  EXPECT_DOUBLE_EQ(a.summary.z_plus, 2.0 * 4 / 5);
+  EXPECT_DOUBLE_EQ(a.summary.z_minus, 2.0 * 1 / 5);
+  EXPECT_DOUBLE_EQ(a.summary.z_zero, 2.0 * 1 / 5);
+  EXPECT_EQ(a.summary.distant, 1);
   // Coordinations 0:3 1:3 2:3 3:1 4:2: no pair joins two 2-coordinated disks.
   EXPECT_DOUBLE_EQ(a.x22, 0.0);
-  // 3 has one force-carrying contact, 4 none (distant pair with F < 0 counts: one): both rattle.
+  // 3 has one force-carrying pair, 4 one too (the distant pair; 1-4 carries none): both rattle.
   EXPECT_EQ(a.rattlers, 2);
   EXPECT_DOUBLE_EQ(a.x0, 0.4);
-  EXPECT_DOUBLE_EQ(a.z_star, a.z / 0.6);
+  EXPECT_DOUBLE_EQ(a.z_star, a.summary.z / 0.6);
   EXPECT_EQ(a.changes.maintained, -1);
 
   // A chain of four carries no force on its ends: removed one after the other, all rattle.
   SystemState chain = disks_at(10, {{{1, 1, 1}}, {{2, 1, 1}}, {{3, 1, 1}}, {{4, 1, 1}}});
   for (int k = 0; k < 3; ++k) add_pair(chain, k, k + 1, 1.0);
   EXPECT_EQ(analyze_state(chain, nullptr, s).rattlers, 4);
-  // Two disks of coordination 2 in contact: x22 = 1/3 of a ring of three... a ring of four.
+  // A ring of four: every pair joins two disks of coordination 2.
   SystemState ring = disks_at(10, {{{1, 1, 1}}, {{2, 1, 1}}, {{2, 2, 1}}, {{1, 2, 1}}});
   for (int k = 0; k < 3; ++k) add_pair(ring, k, k + 1, 1.0);
   add_pair(ring, 0, 3, 1.0);
@@ -186,7 +186,7 @@ TEST(Structure, ContactChangesBetweenTwoStates) {
   EXPECT_EQ(c.created, 1);
 }
 
-TEST(Structure, MeanForceHistogramIsNormalized) {
+TEST(Structure, ForceHistogramIsANormalizedDensity) {
   const Histogram h = histogram({0.1, 0.2, 0.2, 0.9, 1.5}, 7);
   double integral = 0;
   for (std::size_t b = 0; b < h.density.size(); ++b) integral += h.density[b] * (h.edges[b + 1] - h.edges[b]);
