@@ -3,6 +3,7 @@
 // since Kokkos fixes its thread count once per process.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -34,16 +35,23 @@ int run_child(const BenchOptions& o) {
   cell.length[0] = peer.length[0];
   cell.length[1] = peer.length[1];
   const double dt = 0.05 * std::sqrt(0.25 / params.k_n);  // the peer's time step
+  core.set_local_damping(o.local_damping);
   core.evaluate(cell);
   for (int k = 0; k < 500; ++k) core.step(dt, cell, cell);  // warm-up
   const int builds_before = core.neighbor_list().builds();
-  const auto t0 = std::chrono::steady_clock::now();
   StepTotals t;
-  for (int k = 0; k < o.steps; ++k) t = core.step(dt, cell, cell);
-  Kokkos::fence();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::printf("RESULT %s %d %d %d %.6f %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n,
-              ExecSpace().concurrency(), o.steps, seconds, double(o.child_n) * o.steps / seconds,
+  std::vector<double> blocks;
+  for (int r = 0; r < o.repeats; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < o.steps; ++k) t = core.step(dt, cell, cell);
+    Kokkos::fence();
+    blocks.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(blocks.begin(), blocks.end());
+  const double best = blocks.front(), median = blocks[blocks.size() / 2];
+  const double steps = double(o.child_n) * o.steps;
+  std::printf("RESULT %s %d %d %d %.6f %.6e %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n,
+              ExecSpace().concurrency(), o.steps, best, steps / best, steps / median,
               core.neighbor_list().builds() - builds_before, 2.0 * t.touching / o.child_n, core.contacts().size());
   return 0;
 }
@@ -52,16 +60,16 @@ int run_child(const BenchOptions& o) {
 
 int bench_command(const BenchOptions& o, const std::string& self) {
   if (o.child) return run_child(o);
-  fmt::print("cohdem bench: {} steps per measurement, dt = 0.05 sqrt(m_min/K_N), skin 0.1 a, backend {}\n", o.steps,
-             ExecSpace::name());
-  fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
-             "particle-steps/s", "rebuilds", "z", "pairs");
+  fmt::print("cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
+             "skin 0.1 a, local damping {}, backend {}\n", o.steps, o.repeats, o.local_damping, ExecSpace::name());
+  fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
+             "particle-steps/s", "median", "rebuilds", "z", "pairs");
   std::map<std::pair<std::string, std::string>, std::map<int, double>> rate;
   for (const std::string& state : split(o.states)) {
     for (const std::string& n : split(o.sizes)) {
       for (const std::string& th : split(o.threads)) {
-        std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {}", self,
-                                      th, n, state, o.steps);
+        std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
+                                      self, th, n, state, o.steps, o.repeats, o.local_damping);
         if (!o.data_dir.empty()) cmd += fmt::format(" --data '{}'", o.data_dir);
         FILE* pipe = popen(cmd.c_str(), "r");
         if (!pipe) throw std::runtime_error("cannot start " + cmd);
@@ -78,11 +86,11 @@ int bench_command(const BenchOptions& o, const std::string& self) {
         std::istringstream in(result.substr(7));
         std::string st;
         int nn, threads, steps, rebuilds, pairs;
-        double seconds, ps, z;
-        in >> st >> nn >> threads >> steps >> seconds >> ps >> rebuilds >> z >> pairs;
+        double seconds, ps, median, z;
+        in >> st >> nn >> threads >> steps >> seconds >> ps >> median >> rebuilds >> z >> pairs;
         rate[{state, n}][threads] = ps;
-        fmt::print("{:>11} {:>6} {:>7} {:>9.3f} {:>15.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, threads, seconds, ps,
-                   rebuilds, z, pairs);
+        fmt::print("{:>11} {:>6} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, threads, seconds, ps,
+                   median, rebuilds, z, pairs);
         std::fflush(stdout);
       }
     }

@@ -111,6 +111,13 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--states", bench.states, "comma-separated workloads: A, A-cohesive, B-cohesive");
   bench_cmd->add_option("--thread-counts", bench.threads, "comma-separated thread counts");
   bench_cmd->add_option("--steps", bench.steps, "timed steps per measurement")->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--repeats", bench.repeats,
+                        "timed blocks of --steps per measurement; the fastest and the median are reported "
+                        "(a shared machine's noise)")
+      ->check(CLI::Range(1, 100));
+  bench_cmd->add_option("--local-damping", bench.local_damping,
+                        "local damping lambda of the kicks, as in the relaxations of the shipped scenes (0.3)")
+      ->check(CLI::Range(0.0, 0.99));
 #if defined(COHDEM_WITH_HOST)
   bench_cmd->add_flag("--moduli", bench.moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
   bench_cmd->add_option("--moduli-sizes", bench.moduli_sizes, "comma-separated N of the moduli benchmark "

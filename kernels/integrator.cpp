@@ -1,14 +1,17 @@
 #include "integrator.hpp"
 
 namespace cohdem {
+namespace {
 
-void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
-                    const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
+template <bool Damped>
+void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCell& mid,
+                         const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
   const int n = particles.size();
   Vec2View s = particles.reduced_position(), v = particles.velocity(), vp = particles.predicted_velocity();
   Vec2View f = particles.force();
   ScalarView theta = particles.rotation(), omega = particles.angular_velocity();
-  ScalarView m = particles.mass(), inertia = particles.inertia(), torque = particles.torque();
+  ScalarView inv_m = particles.inverse_mass(), inv_inertia = particles.inverse_inertia();
+  ScalarView torque = particles.torque();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid, end = after;
   const double dt_over_l[2] = {dt / mid.length[0], dt / mid.length[1]};
@@ -17,15 +20,14 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
         double max_d2 = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
-          const double inv_m = 1.0 / m(k);
           for (int a = 0; a < 2; ++a) {
-            const double acc = locally_damped(f(k, a), v(k, a), lambda) * inv_m - c.strain_rate[a] * v(k, a);
+            const double acc = kick_force<Damped>(f(k, a), v(k, a), lambda) * inv_m(k) - c.strain_rate[a] * v(k, a);
             const double vh = v(k, a) + half * acc;
             v(k, a) = vh;
             vp(k, a) = vh + half * acc;
             s(k, a) = fold_reduced(s(k, a) + vh * dt_over_l[a]);
           }
-          const double wh = omega(k) + half * locally_damped(torque(k), omega(k), lambda) / inertia(k);
+          const double wh = omega(k) + half * kick_force<Damped>(torque(k), omega(k), lambda) * inv_inertia(k);
           omega(k) = wh;
           theta(k) += dt * wh;
           const double dx = end.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
@@ -36,39 +38,14 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
       });
 }
 
-void remove_mean_velocity(const Particles& particles, PartialsView partials) {
-  const int n = particles.size();
-  Vec2View v = particles.velocity();
-  ScalarView m = particles.mass();
-  Kokkos::parallel_for(
-      "cohdem::momentum", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
-        double px = 0.0, py = 0.0, mass = 0.0;
-        const int stop = dm::min(n, (chunk + 1) * kChunk);
-        for (int k = chunk * kChunk; k < stop; ++k) {
-          px += m(k) * v(k, 0);
-          py += m(k) * v(k, 1);
-          mass += m(k);
-        }
-        partials(chunk, 0) = px;
-        partials(chunk, 1) = py;
-        partials(chunk, 2) = mass;
-      });
-  const std::vector<double> sums = combine_partials(partials, std::vector<bool>(partials.extent(1), false));
-  if (sums[2] <= 0.0) return;
-  const double ux = sums[0] / sums[2], uy = sums[1] / sums[2];
-  Kokkos::parallel_for(
-      "cohdem::remove_drift", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
-        v(k, 0) -= ux;
-        v(k, 1) -= uy;
-      });
-}
-
-void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
-                     const PeriodicCell& mid, double lambda, PartialsView partials) {
+template <bool Damped>
+void gather_and_kick_with(const Particles& particles, const Contacts& contacts, double dt,
+                          const PeriodicCell& mid, double lambda, PartialsView partials) {
   const int n = particles.size();
   Vec2View v = particles.velocity(), f = particles.force();
   ScalarView omega = particles.angular_velocity(), torque = particles.torque();
   ScalarView m = particles.mass(), inertia = particles.inertia();
+  ScalarView inv_m = particles.inverse_mass(), inv_inertia = particles.inverse_inertia();
   IndexView first_off = contacts.first_offset(), second_off = contacts.second_offset();
   IndexView second_pairs = contacts.second_pairs();
   Vec2View fp = contacts.pair_force(), rp = contacts.separation();
@@ -104,10 +81,9 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
           f(k, 0) = fx;
           f(k, 1) = fy;
           torque(k) = t;
-          const double inv_m = 1.0 / m(k);
-          const double vx = v(k, 0) + half * (locally_damped(fx, v(k, 0), lambda) * inv_m - c.strain_rate[0] * v(k, 0));
-          const double vy = v(k, 1) + half * (locally_damped(fy, v(k, 1), lambda) * inv_m - c.strain_rate[1] * v(k, 1));
-          const double w = omega(k) + half * locally_damped(t, omega(k), lambda) / inertia(k);
+          const double vx = v(k, 0) + half * (kick_force<Damped>(fx, v(k, 0), lambda) * inv_m(k) - c.strain_rate[0] * v(k, 0));
+          const double vy = v(k, 1) + half * (kick_force<Damped>(fy, v(k, 1), lambda) * inv_m(k) - c.strain_rate[1] * v(k, 1));
+          const double w = omega(k) + half * kick_force<Damped>(t, omega(k), lambda) * inv_inertia(k);
           v(k, 0) = vx;
           v(k, 1) = vy;
           omega(k) = w;
@@ -127,6 +103,53 @@ void gather_and_kick(const Particles& particles, const Contacts& contacts, doubl
         partials(chunk, kMaxForce2) = max_f2;
         partials(chunk, kMaxTorque) = max_t;
       });
+}
+
+}  // namespace
+
+void remove_mean_velocity(const Particles& particles, PartialsView partials) {
+  const int n = particles.size();
+  Vec2View v = particles.velocity();
+  ScalarView m = particles.mass();
+  Kokkos::parallel_for(
+      "cohdem::momentum", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
+        double px = 0.0, py = 0.0, mass = 0.0;
+        const int stop = dm::min(n, (chunk + 1) * kChunk);
+        for (int k = chunk * kChunk; k < stop; ++k) {
+          px += m(k) * v(k, 0);
+          py += m(k) * v(k, 1);
+          mass += m(k);
+        }
+        partials(chunk, 0) = px;
+        partials(chunk, 1) = py;
+        partials(chunk, 2) = mass;
+      });
+  const std::vector<double> sums = combine_partials(partials, std::vector<bool>(partials.extent(1), false));
+  if (sums[2] <= 0.0) return;
+  const double ux = sums[0] / sums[2], uy = sums[1] / sums[2];
+  Kokkos::parallel_for(
+      "cohdem::remove_drift", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+        v(k, 0) -= ux;
+        v(k, 1) -= uy;
+      });
+}
+
+void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
+                    const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
+  if (lambda > 0.0) {
+    kick_and_drift_with<true>(particles, dt, mid, after, s_ref, lambda, partials);
+  } else {
+    kick_and_drift_with<false>(particles, dt, mid, after, s_ref, lambda, partials);
+  }
+}
+
+void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
+                     const PeriodicCell& mid, double lambda, PartialsView partials) {
+  if (lambda > 0.0) {
+    gather_and_kick_with<true>(particles, contacts, dt, mid, lambda, partials);
+  } else {
+    gather_and_kick_with<false>(particles, contacts, dt, mid, lambda, partials);
+  }
 }
 
 }  // namespace cohdem

@@ -210,7 +210,8 @@ TEST(Moduli, ContactsAtTheirThresholdAreListedAndTheModuliFlagged) {
 // forces (a geometric term the symmetric matrix leaves out).
 Eigen::VectorXd kernel_increments(const SystemState& st, const ElasticNetwork& net, ContactParams p,
                                   const Eigen::VectorXd& u) {
-  p.mu = 1e6;  // nothing slides: the increments are elastic
+  p.mu = 1e6;  // nothing slides or rolls: the increments are elastic, like the matrix
+  if (p.mu_r > 0.0) p.mu_r = 1e6;
   p.zeta = p.zeta_t = p.zeta_r = 0.0;
   const int n = st.particles.size();
   const double eps[2] = {u(strain_dof(net, 0)), u(strain_dof(net, 1))};
