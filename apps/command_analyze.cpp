@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "host/run_analysis.hpp"
+#include "host/statistics.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -32,7 +33,7 @@ void print_run(const std::string& path, const RunAnalysis& a) {
   }
   const ConsolidationFit& c = a.fit;
   if (c.points == 0) {
-    fmt::print("consolidation fit: too few compression states (needs 5 from P0 on)\n");
+    fmt::print("consolidation fit: too few compression states (it needs at least {})\n", kConsolidationMinimumPoints);
   } else {
     fmt::print("consolidation fit ({} states from {}0 = {:.4g}, Phi0 = {:.4f}{}): lambda = {:.5f} +- {:.5f}, "
                "Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, {}1 = {:.4g}, rms(1/Phi) = {:.2g}\n",
@@ -41,16 +42,12 @@ void print_run(const std::string& path, const RunAnalysis& a) {
   }
 }
 
-// Mean and sample standard deviation of one fitted parameter over the runs.
-std::pair<double, double> spread(const std::vector<RunAnalysis>& runs, double ConsolidationFit::*member) {
+// One fitted parameter of every fitted run.
+std::vector<double> fitted(const std::vector<RunAnalysis>& runs, double ConsolidationFit::*member) {
   std::vector<double> v;
   for (const RunAnalysis& r : runs)
     if (r.fit.points > 0) v.push_back(r.fit.*member);
-  if (v.empty()) return {NAN, NAN};
-  double mean = 0, var = 0;
-  for (double x : v) mean += x / v.size();
-  for (double x : v) var += (x - mean) * (x - mean) / std::max<std::size_t>(1, v.size() - 1);
-  return {mean, v.size() > 1 ? std::sqrt(var) : NAN};
+  return v;
 }
 
 }  // namespace
@@ -59,20 +56,19 @@ int analyze_command(const AnalyzeOptionsCli& o) {
   try {
     std::vector<RunAnalysis> runs;
     for (const std::string& file : o.files) {
-      AnalysisSpec spec;
-      spec.mesh_per_a = o.mesh_per_a;
-      spec.supersampling = o.supersampling;
-      spec.histogram_bins = o.bins;
-      runs.push_back(analyze_run(file, spec, o.write));
+      runs.push_back(analyze_run(file, o.write, {o.mesh_per_a, o.supersampling, o.bins}));
       print_run(file, runs.back());
     }
-    if (runs.size() > 1) {
-      const auto [l, dl] = spread(runs, &ConsolidationFit::lambda);
-      const auto [m, dm] = spread(runs, &ConsolidationFit::phi_m);
-      const auto [al, dal] = spread(runs, &ConsolidationFit::alpha);
-      fmt::print("campaign of {} runs: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f} "
-                 "(mean +- sample-to-sample standard deviation)\n",
-                 runs.size(), l, dl, m, dm, al, dal);
+    const std::size_t fits = fitted(runs, &ConsolidationFit::lambda).size();
+    if (fits > 1) {
+      const auto [l, dl] = mean_and_deviation(fitted(runs, &ConsolidationFit::lambda));
+      const auto [m, dm] = mean_and_deviation(fitted(runs, &ConsolidationFit::phi_m));
+      const auto [al, dal] = mean_and_deviation(fitted(runs, &ConsolidationFit::alpha));
+      fmt::print("campaign of {} fitted runs: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, "
+                 "alpha = {:.4f} +- {:.4f} (mean +- sample-to-sample standard deviation)\n",
+                 fits, l, dl, m, dm, al, dal);
+    } else if (runs.size() > 1) {
+      fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
     }
     return 0;
   } catch (const std::exception& e) {

@@ -56,6 +56,7 @@ int moduli_command(const ModuliOptionsCli& o) {
                o.write ? "" : " (not written)");
     print_header();
     int unstable = 0;
+    std::vector<std::pair<int, ModuliResult>> computed;
     for (int k : states) {
       const StateRecord r = RunFile::read_state(o.file, k);
       if (!r.criteria.all()) {
@@ -64,10 +65,11 @@ int moduli_command(const ModuliOptionsCli& o) {
       }
       const ModuliResult m = state_moduli(scene, r.state, options);
       unstable += !m.stable;
-      if (o.write) RunFile::write_moduli(o.file, k, m);
       print_row(k, r, m);
       std::fflush(stdout);
+      if (o.write) computed.emplace_back(k, m);
     }
+    if (!computed.empty()) RunFile::write_moduli(o.file, computed);  // one rewrite for all
     return unstable > 0 ? 3 : 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());

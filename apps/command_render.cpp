@@ -3,23 +3,11 @@
 #include <fmt/core.h>
 
 #include <exception>
-#include <filesystem>
 
 #include "commands.hpp"
 #include "host/state_picture.hpp"
 
 namespace cohdem::app {
-namespace {
-
-// OUT.png -> OUT_00012.png for a sequence.
-std::string numbered(const std::string& out, int index) {
-  std::filesystem::path p(out);
-  const std::string ext = p.has_extension() ? p.extension().string() : ".png";
-  p.replace_extension();
-  return fmt::format("{}_{:05d}{}", p.string(), index, ext);
-}
-
-}  // namespace
 
 int render_command(const RenderOptionsCli& o) {
   try {
@@ -51,7 +39,7 @@ int render_command(const RenderOptionsCli& o) {
         if (!o.all) throw std::runtime_error(fmt::format("{}: state {} has no moduli (run `cohdem moduli` on it)", o.file, k));
         continue;
       }
-      const std::string png = o.all ? numbered(o.output, k) : o.output;
+      const std::string png = o.all ? numbered_picture(o.output, k) : o.output;
       const double seconds = write_state_picture(o.file, scene, k, request, png);
       fmt::print("{}: state {} rendered in {:.3f} s\n", png, k, seconds);
     }

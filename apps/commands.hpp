@@ -1,5 +1,6 @@
 #pragma once
 // Subcommands of the cohdem program. Each returns the process exit status.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,9 +40,9 @@ int render_command(const RenderOptionsCli& options);
 
 struct AnalyzeOptionsCli {
   std::vector<std::string> files;
-  double mesh_per_a = 8;
-  int supersampling = 4;
-  int bins = 40;
+  // Unset: each run's stored [analysis] settings.
+  std::optional<double> mesh_per_a;
+  std::optional<int> supersampling, bins;
   bool write = true;
 };
 int analyze_command(const AnalyzeOptionsCli& options);

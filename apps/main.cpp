@@ -76,11 +76,15 @@ int main(int argc, char** argv) {
   auto* analyze_cmd = app.add_subcommand("analyze", "measurements of SPEC section 7 on the equilibrium states of run files");
   analyze_cmd->add_option("files", analyze.files, "run files (HDF5); several: the fit's sample-to-sample scatter too")
       ->required();
-  analyze_cmd->add_option("--mesh-per-a", analyze.mesh_per_a, "indicator mesh cells per diameter a")
+  analyze_cmd->add_option("--mesh-per-a", analyze.mesh_per_a,
+                          "indicator mesh cells per diameter a (default: the run's [analysis] mesh_per_a)")
       ->check(CLI::PositiveNumber);
-  analyze_cmd->add_option("--supersampling", analyze.supersampling, "s x s points per mesh cell")
+  analyze_cmd->add_option("--supersampling", analyze.supersampling,
+                          "s x s points per mesh cell (default: the run's [analysis] supersampling)")
       ->check(CLI::Range(1, 64));
-  analyze_cmd->add_option("--bins", analyze.bins, "bins of the force distributions")->check(CLI::Range(1, 100000));
+  analyze_cmd->add_option("--bins", analyze.bins,
+                          "bins of the force distributions (default: the run's [analysis] histogram_bins)")
+      ->check(CLI::Range(1, 100000));
   analyze_cmd->add_flag("!--no-write", analyze.write, "print only, leave the files untouched");
   analyze_cmd->callback([&] { status = analyze_command(analyze); });
 

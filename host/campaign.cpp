@@ -7,25 +7,17 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "host/run_file.hpp"
 #include "host/run_file_hdf5.hpp"
+#include "host/statistics.hpp"
 
 namespace cohdem {
 namespace {
 
 namespace fs = std::filesystem;
 using namespace run_file_detail;
-
-void mean_std(const std::vector<double>& v, double& mean, double& sd) {
-  mean = sd = 0;
-  if (v.empty()) return;
-  for (double x : v) mean += x;
-  mean /= double(v.size());
-  if (v.size() < 2) return;
-  for (double x : v) sd += (x - mean) * (x - mean);
-  sd = std::sqrt(sd / double(v.size() - 1));
-}
 
 void write_h5(const std::string& path, const std::vector<CampaignRow>& rows) {
   init_hdf5();
@@ -104,8 +96,8 @@ std::vector<CampaignRow> campaign_rows(const Scene& scene) {
       }
       if (phi.empty()) continue;
       row.samples = int(phi.size());
-      mean_std(phi, row.phi_mean, row.phi_std);
-      mean_std(z, row.z_mean, row.z_std);
+      std::tie(row.phi_mean, row.phi_std) = mean_and_deviation(phi);
+      std::tie(row.z_mean, row.z_std) = mean_and_deviation(z);
       rows.push_back(row);
     }
   }

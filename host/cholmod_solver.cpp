@@ -25,15 +25,6 @@ cholmod_sparse view_upper(const Eigen::SparseMatrix<double>& a) {
   return s;
 }
 
-// Diagonal entries of an upper triangle.
-Eigen::VectorXd diagonal_of(const Eigen::SparseMatrix<double>& a) {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(a.cols());
-  for (int c = 0; c < a.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(a, c); it; ++it)
-      if (it.row() == c) d(c) = it.value();
-  return d;
-}
-
 // Diagonal of an LL^T factor (permuted order), supernodal or simplicial.
 Eigen::VectorXd factor_diagonal(const cholmod_factor& f) {
   Eigen::VectorXd l(f.n);
@@ -82,7 +73,7 @@ Factorization CholmodSolver::factorize(const Eigen::SparseMatrix<double>& upper)
   if (common_.status < CHOLMOD_OK)
     throw std::runtime_error("CHOLMOD factorization failed (status " + std::to_string(common_.status) + ")");
   // A zero mode may survive as a tiny positive pivot: compare each pivot with its diagonal.
-  const Eigen::VectorXd diag = diagonal_of(upper);
+  const Eigen::VectorXd diag = upper.diagonal();
   const Eigen::VectorXd l = factor_diagonal(*factor_);
   f.smallest_pivot_ratio = 1.0;
   for (std::size_t k = 0; k < factor_->n; ++k) {

@@ -17,7 +17,8 @@ double consolidation_curve(double x, double lambda, double phi_m, double alpha, 
 
 namespace {
 
-constexpr int kMinimumPoints = 8;
+constexpr int kMinimumPoints = kConsolidationMinimumPoints;
+constexpr int kMaxIterations = 200;
 
 // The fit from state `start` on (P0 = x[start], Phi0 = phi[start]).
 ConsolidationFit fit_from(const std::vector<double>& x, const std::vector<double>& phi, int start, double steepest) {
@@ -39,45 +40,44 @@ ConsolidationFit fit_from(const std::vector<double>& x, const std::vector<double
   double damping = 1e-3;
   Eigen::VectorXd r = residuals(q);
   double cost = r.squaredNorm();
-  Eigen::MatrixXd jac(f.points, 3);
-  for (int iteration = 0; iteration < 200; ++iteration) {
+  const auto jacobian = [&] {
+    Eigen::MatrixXd jac(f.points, 3);
     for (int c = 0; c < 3; ++c) {
       Eigen::Vector3d h = q;
       const double step = 1e-7 * std::max(1.0, std::abs(q(c)));
       h(c) += step;
       jac.col(c) = (residuals(h) - r) / step;
     }
+    return jac;
+  };
+  // One damped step that lowers the cost; false when none does (a minimum, or the bounds).
+  // Sets `settled` when the gain is down to rounding.
+  bool settled = false;
+  const auto improve = [&] {
+    const Eigen::MatrixXd jac = jacobian();
     const Eigen::Matrix3d jtj = jac.transpose() * jac;
     const Eigen::Vector3d g = jac.transpose() * r;
-    bool improved = false;
-    for (int tries = 0; tries < 20 && !improved; ++tries) {
+    for (int tries = 0; tries < 20; ++tries, damping *= 4) {
       Eigen::Matrix3d a = jtj;
       a.diagonal() *= 1 + damping;
       const Eigen::Vector3d trial = q - a.ldlt().solve(g);
-      if (valid(trial)) {
-        const Eigen::VectorXd rt = residuals(trial);
-        if (rt.allFinite() && rt.squaredNorm() < cost) {
-          const double gain = cost - rt.squaredNorm();
-          q = trial;
-          r = rt;
-          cost = rt.squaredNorm();
-          damping = std::max(1e-12, damping / 3);
-          improved = true;
-          if (gain < 1e-15 * std::max(cost, 1e-30)) iteration = 200;
-          break;
-        }
-      }
-      damping *= 4;
+      if (!valid(trial)) continue;
+      const Eigen::VectorXd rt = residuals(trial);
+      if (!rt.allFinite() || rt.squaredNorm() >= cost) continue;
+      const double gain = cost - rt.squaredNorm();
+      q = trial;
+      r = rt;
+      cost = rt.squaredNorm();
+      damping = std::max(1e-12, damping / 3);
+      settled = gain < 1e-15 * std::max(cost, 1e-30);
+      return true;
     }
-    if (!improved) break;
-  }
-  for (int c = 0; c < 3; ++c) {  // the Jacobian at the solution, for the covariance
-    Eigen::Vector3d h = q;
-    const double step = 1e-7 * std::max(1.0, std::abs(q(c)));
-    h(c) += step;
-    jac.col(c) = (residuals(h) - r) / step;
-  }
-  f.converged = std::isfinite(cost);
+    return false;
+  };
+  int iterations = 0;
+  while (iterations < kMaxIterations && !settled && improve()) ++iterations;
+  const Eigen::MatrixXd jac = jacobian();  // at the solution, for the covariance
+  f.converged = iterations < kMaxIterations && std::isfinite(cost);
   f.lambda = q(0);
   f.phi_m = q(1);
   f.alpha = std::exp(q(2));

@@ -8,8 +8,11 @@
 
 namespace cohdem {
 
+// The fewest compression states a fit is made from.
+constexpr int kConsolidationMinimumPoints = 8;
+
 struct ConsolidationFit {
-  bool converged = false;
+  bool converged = false;  // Levenberg-Marquardt stopped on its own, not at its iteration cap
   double lambda = NAN, lambda_error = NAN;
   double phi_m = NAN, phi_m_error = NAN;
   double alpha = NAN, alpha_error = NAN;
@@ -24,7 +27,7 @@ double consolidation_curve(double x, double lambda, double phi_m, double alpha, 
 // P0: the first state from which the slope -d(1/Phi)/d(ln x), taken over three steps (single
 // steps are too noisy), first reaches 70% of its largest value, then the earliest state of that
 // window whose fit's rms residual is within 1.5 times the window's best: where regime I's gentle slope joins regime II's straight line. Phi0 is the
-// data's Phi there; at least 8 states are fitted.
+// data's Phi there; at least kConsolidationMinimumPoints states are fitted (none: an empty fit).
 // Pressures > 0 and increasing (a compression branch).
 ConsolidationFit fit_consolidation(const std::vector<double>& pressure, const std::vector<double>& phi);
 

@@ -81,7 +81,6 @@ ScatteringFunction scattering_function(const Mesh& m) {
     if (weight[b] == 0) continue;
     s.k.push_back(sum_k[b] / weight[b]);
     s.intensity.push_back(sum_i[b] / weight[b]);
-    s.modes.push_back(int(weight[b]));
   }
   fftw_destroy_plan(plan);
   fftw_free(in);
@@ -175,8 +174,6 @@ Pores find_pores(const Mesh& m) {
     }
     const double area = n * m.hx * m.hy;
     const double rg = std::sqrt(std::max(0.0, sxx / n - (sx / n) * (sx / n) - (sy / n) * (sy / n)));
-    p.areas.push_back(area);
-    p.radii_of_gyration.push_back(rg);
     weighted += area * rg;
     total += area;
   }

@@ -27,7 +27,6 @@ Mesh indicator_mesh(const SystemState& state, const MeshSettings& settings);
 
 struct ScatteringFunction {
   std::vector<double> k, intensity;  // shell means (k > 0), shells 2 pi / max(L) wide
-  std::vector<int> modes;            // wave vectors in each shell
   double sum_all_modes = 0;          // sum of I over every wave vector, k = 0 included (Parseval)
 };
 
@@ -46,7 +45,6 @@ PowerLawFit fit_power_law(const ScatteringFunction& s, double a);
 
 struct Pores {
   int count = 0, percolating = 0;  // void regions; those wrapping around the periodic cell
-  std::vector<double> areas, radii_of_gyration;  // of the non-percolating ones
   double xi_prime = NAN;           // sum(area Rg) / sum(area) over the non-percolating ones
 };
 

@@ -18,9 +18,7 @@ ElasticNetwork elastic_network(const SystemState& state, const ContactParams& pa
   const ContactSnapshot& c = state.contacts;
   ElasticNetwork net;
   net.disk_count = p.size();
-  net.length[0] = state.cell.length[0];
-  net.length[1] = state.cell.length[1];
-  net.area = net.length[0] * net.length[1];
+  net.area = state.cell.length[0] * state.cell.length[1];
   net.rolling = params.mu_r > 0.0;
   net.k_n = params.k_n;
   net.k_t = params.k_t;
@@ -30,8 +28,8 @@ ElasticNetwork elastic_network(const SystemState& state, const ContactParams& pa
   net.z = summary.z;
 
   PeriodicCell cell;
-  cell.length[0] = net.length[0];
-  cell.length[1] = net.length[1];
+  cell.length[0] = state.cell.length[0];
+  cell.length[1] = state.cell.length[1];
   std::vector<Bond> all;
   all.reserve(c.size());
   for (int q = 0; q < c.size(); ++q) {

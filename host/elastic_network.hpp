@@ -31,7 +31,6 @@ struct ElasticNetwork {
   int active_count = 0;
   std::vector<Bond> bonds;      // bonds between active disks
   std::vector<int> at_threshold;  // bonds at their sliding or rolling threshold
-  double length[2] = {1, 1};
   double area = 1;
   double phi = 0;               // solid fraction of all disks
   double z = 0;                 // 2 N_c / N over all disks and interacting pairs

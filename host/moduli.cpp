@@ -1,9 +1,7 @@
 #include "host/moduli.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numeric>
 
 #include "host/cholmod_solver.hpp"
 
@@ -21,20 +19,6 @@ std::string describe_dof(const ElasticNetwork& net, int column) {
   while (net.active[disk] != active) ++disk;
   static const char* kComponent[] = {"x displacement", "y displacement", "rotation"};
   return "disk " + std::to_string(disk) + " " + kComponent[column % 3];
-}
-
-// Number of bonds, by decreasing energy, whose energies add up to 95% of the total.
-int bonds_for_95_percent(std::vector<double> energy) {
-  const double total = std::accumulate(energy.begin(), energy.end(), 0.0);
-  std::sort(energy.begin(), energy.end(), [](double a, double b) { return a > b; });
-  double sum = 0;
-  int count = 0;
-  for (double e : energy) {
-    if (sum >= 0.95 * total) break;
-    sum += e;
-    ++count;
-  }
-  return count;
 }
 
 // Voigt and Reuss estimates of a network (SPEC section 7; averages over every bond).
@@ -123,7 +107,7 @@ ModuliResult compute_moduli(const ElasticNetwork& net, const ModuliOptions& opti
     r.dgamma.push_back(-b.k_r * d.rolling);
     r.energy.push_back(e);
   }
-  r.energy_fraction_95 = r.bonds > 0 ? double(bonds_for_95_percent(r.energy)) / r.bonds : 0.0;
+  r.energy_fraction_95 = r.bonds > 0 ? double(most_loaded_bonds(r.energy, 0.95).size()) / r.bonds : 0.0;
   return r;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The elastic moduli of one state and the force increments of its elastic response, as
 // computed (host/moduli.hpp) and stored with the state in the run file.
+#include <algorithm>
 #include <cstddef>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -34,5 +36,19 @@ struct ModuliResult {
   double assembly_seconds = 0, factorization_seconds = 0, solve_seconds = 0;
   std::size_t factor_memory = 0;   // peak bytes allocated by CHOLMOD
 };
+
+// The bonds, by decreasing energy, whose energies add up to `fraction` of the total: the
+// `energy_fraction_95` of the moduli, and the contacts the force-increment picture draws.
+inline std::vector<int> most_loaded_bonds(const std::vector<double>& energy, double fraction) {
+  std::vector<int> order(energy.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return energy[a] > energy[b]; });
+  const double total = std::accumulate(energy.begin(), energy.end(), 0.0);
+  double sum = 0;
+  std::size_t count = 0;
+  while (count < order.size() && sum < fraction * total) sum += energy[order[count++]];
+  order.resize(count);
+  return order;
+}
 
 }  // namespace cohdem

@@ -24,9 +24,12 @@ AnalysisSettings analysis_settings(const Scene& scene, double pressure) {
   return s;
 }
 
-RunAnalysis analyze_run(const std::string& path, const AnalysisSpec& spec, bool write) {
+RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides) {
   Scene scene = parse_scene(RunFile::scene_text(path), path + " (stored scene)");
-  scene.analysis = spec;
+  AnalysisSpec& spec = scene.analysis;
+  spec.mesh_per_a = overrides.mesh_per_a.value_or(spec.mesh_per_a);
+  spec.supersampling = overrides.supersampling.value_or(spec.supersampling);
+  spec.histogram_bins = overrides.histogram_bins.value_or(spec.histogram_bins);
   RunAnalysis out;
   out.pressure_name = scene.pressure_name();
   const int n = RunFile::state_count(path);

@@ -1,6 +1,7 @@
 #pragma once
 // The analysis of a whole run file: every equilibrium state measured (state_analysis.hpp), the
 // consolidation curve of its compression branch fitted, both stored back into the file.
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,8 +21,15 @@ struct RunAnalysis {
 // The analysis settings of a scene (mesh, histogram bins, tolerances).
 AnalysisSettings analysis_settings(const Scene& scene, double pressure);
 
-// `write`: store the results in the file (crash-safe).
-RunAnalysis analyze_run(const std::string& path, const AnalysisSpec& spec, bool write);
+// Settings given on the command line, each replacing the run's stored [analysis] value.
+struct AnalysisOverrides {
+  std::optional<double> mesh_per_a;
+  std::optional<int> supersampling, histogram_bins;
+};
+
+// Analyses under the run's stored scene (its [analysis] settings, with `overrides`). `write`:
+// store the results in the file (crash-safe).
+RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides = {});
 
 // Runs scripts/plot_run.py (matplotlib) on run files; returns its exit status.
 int plot_runs(const std::vector<std::string>& run_files, const std::string& directory);

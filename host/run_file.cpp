@@ -218,6 +218,9 @@ void rewrite_safely(const std::string& path, const std::string& what,
     io.check(file.close(), "closing");
     fsync_path(tmp, false);
     fs::rename(tmp, path);
+  } catch (const std::out_of_range&) {
+    fs::remove(tmp, ec);
+    throw;
   } catch (const std::exception& e) {
     fs::remove(tmp, ec);
     fail(path, what + " failed, file unchanged: " + e.what());
@@ -262,11 +265,13 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
 }
 
 void RunFile::append(const std::string& path, const StateRecord& record,
-                     const std::vector<TimeSeriesRow>& rows) {
+                     const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli) {
   check_record(record);
   rewrite_safely(path, "append", [&](const Io& io, hid_t file) {
+    const int index = count_states(io, file);
     write_state(io, file, record);
     append_rows(io, file, rows);
+    if (moduli) write_moduli_group(io, open_state(io, file, index), *moduli);
   });
 }
 

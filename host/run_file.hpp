@@ -5,6 +5,7 @@
 // Single writer: one process appends to a given file at a time. Readers never see a partly
 // written file, because every write goes to a copy that is renamed over the original.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "host/moduli_result.hpp"
@@ -56,8 +57,9 @@ class RunFile {
   // copy (path + ".tmp"), fsyncs it, renames it over the original, so a crash at any moment
   // leaves the previous file and every state already saved intact. Throws
   // std::invalid_argument (file untouched) when the record's arrays have unequal lengths.
+  // `moduli`, when given, is stored with the state in the same rewrite.
   static void append(const std::string& path, const StateRecord& record,
-                     const std::vector<TimeSeriesRow>& rows);
+                     const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli = nullptr);
 
   static int state_count(const std::string& path);
   // Throws std::out_of_range, with the valid range in the message, on a bad index.
@@ -68,9 +70,9 @@ class RunFile {
   static std::vector<TimeSeriesRow> read_timeseries(const std::string& path);
   static std::string scene_text(const std::string& path);
 
-  // The moduli of state `index`, stored in its group (replacing earlier ones), crash-safe like
-  // append. Throws std::out_of_range on a bad index.
-  static void write_moduli(const std::string& path, int index, const ModuliResult& moduli);
+  // The moduli of the given states, each stored in its state's group (replacing earlier ones),
+  // in one crash-safe rewrite like append. Throws std::out_of_range on a bad index, file untouched.
+  static void write_moduli(const std::string& path, const std::vector<std::pair<int, ModuliResult>>& moduli);
   static bool has_moduli(const std::string& path, int index);
   // Throws std::runtime_error when the state has none.
   static ModuliResult read_moduli(const std::string& path, int index);

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "host/moduli_result.hpp"
+
 namespace cohdem::run_file_detail {
 
 [[noreturn]] inline void fail(const std::string& path, const std::string& what) {
@@ -213,8 +215,11 @@ Handle open_run(const Io& io, unsigned flags);
 int count_states(const Io& io, hid_t file);
 // The group of state `index`; throws std::out_of_range, with the valid range, on a bad index.
 Handle open_state(const Io& io, hid_t file, int index);
+// Writes `moduli` as the moduli group of the state group `state` (replacing an earlier one).
+void write_moduli_group(const Io& io, hid_t state, const ModuliResult& moduli);
 // Applies `edit` to a copy of the file and renames the copy over it (crash-safe: a failure or a
-// crash leaves the original intact). `what` names the operation in the error.
+// crash leaves the original intact). `what` names the operation in the error; a bad state index
+// (std::out_of_range) is rethrown as it is.
 void rewrite_safely(const std::string& path, const std::string& what,
                     const std::function<void(const Io&, hid_t)>& edit);
 

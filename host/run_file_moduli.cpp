@@ -38,7 +38,9 @@ constexpr std::pair<const char*, Increments> kIncrements[] = {
     {"dF_N", &ModuliResult::dfn}, {"dF_T", &ModuliResult::dft},
     {"dGamma", &ModuliResult::dgamma}, {"energy", &ModuliResult::energy}};
 
-void write_group(const Io& io, hid_t state, const ModuliResult& m) {
+}  // namespace
+
+void run_file_detail::write_moduli_group(const Io& io, hid_t state, const ModuliResult& m) {
   if (H5Lexists(state, kGroup, H5P_DEFAULT) > 0) io.check(H5Ldelete(state, kGroup, H5P_DEFAULT), "replacing moduli");
   Handle g = create_group(io, state, kGroup);
   for (const auto& [name, member] : kScalars) write_attr(io, g, name, &(m.*member));
@@ -56,17 +58,9 @@ void write_group(const Io& io, hid_t state, const ModuliResult& m) {
   for (const auto& [name, member] : kIncrements) write_array(io, g, name, m.*member);
 }
 
-}  // namespace
-
-void RunFile::write_moduli(const std::string& path, int index, const ModuliResult& moduli) {
-  {
-    const Io io{path};
-    Handle file = open_run(io, H5F_ACC_RDONLY);
-    open_state(io, file, index);  // a bad index throws before any copy
-  }
+void RunFile::write_moduli(const std::string& path, const std::vector<std::pair<int, ModuliResult>>& moduli) {
   rewrite_safely(path, "writing moduli", [&](const Io& io, hid_t file) {
-    Handle state = open_state(io, file, index);
-    write_group(io, state, moduli);
+    for (const auto& [index, m] : moduli) write_moduli_group(io, open_state(io, file, index), m);
   });
 }
 

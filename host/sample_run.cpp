@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "host/preparation.hpp"
@@ -171,21 +172,22 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
         break;
     }
     (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
-    const auto written = Clock::now();
-    RunFile::append(path, rec, rows);
-    out.output_seconds += seconds_since(written);
+    std::optional<ModuliResult> moduli;
     if (scene.program.moduli && stage.kind == Stage::Kind::relax && rec.criteria.all()) {
       const auto moduli_start = Clock::now();
       ModuliOptions options;
       options.geometric = scene.program.moduli_geometric;
-      RunFile::write_moduli(path, k, state_moduli(scene, rec.state, options));
+      moduli = state_moduli(scene, rec.state, options);
       out.moduli_seconds += seconds_since(moduli_start);
     }
+    const auto written = Clock::now();
+    RunFile::append(path, rec, rows, moduli ? &*moduli : nullptr);  // state and moduli: one rewrite
+    out.output_seconds += seconds_since(written);
     if (scene.output.render) {
       const auto render_start = Clock::now();
       PictureRequest picture;
       picture.style.width_px = scene.output.render_width;
-      write_state_picture(path, scene, k, picture, fmt::format("{}_{:05d}.png", path.substr(0, path.size() - 3), k));
+      write_state_picture(path, scene, k, rec, picture, numbered_picture(path, k));
       out.output_seconds += seconds_since(render_start);
     }
     out.states = k + 1;
@@ -200,7 +202,7 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
   out.complete = true;
   if (scene.analysis.at_end) {
     const auto analysis_start = Clock::now();
-    analyze_run(path, scene.analysis, true);
+    analyze_run(path, true);
     const std::string plots = path.substr(0, path.size() - 3) + "_plots";
     if (plot_runs({path}, plots) != 0) out.message = "the plots failed (scripts/plot_run.py): see above";
     out.output_seconds += seconds_since(analysis_start);

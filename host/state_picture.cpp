@@ -12,9 +12,19 @@
 
 namespace cohdem {
 
+std::string numbered_picture(const std::string& path, int index) {
+  std::filesystem::path p(path);
+  p.replace_extension();
+  return fmt::format("{}_{:05d}.png", p.string(), index);
+}
+
 double write_state_picture(const std::string& run_file, const Scene& scene, int index, PictureRequest request,
                            const std::string& png) {
-  const StateRecord r = RunFile::read_state(run_file, index);
+  return write_state_picture(run_file, scene, index, RunFile::read_state(run_file, index), request, png);
+}
+
+double write_state_picture(const std::string& run_file, const Scene& scene, int index, const StateRecord& r,
+                           PictureRequest request, const std::string& png) {
   render::NetworkStyle& style = request.style;
   if (style.zero_force == 0) style.zero_force = zero_force(scene, r.state.pressure);
   const double p_star = scene.reduced_pressure(r.state.pressure);

@@ -17,10 +17,16 @@ struct PictureRequest {
   int samples = 8;             // multisampling
 };
 
-// Renders state `index` of the run file (with `next` for displacements, the stored moduli for
-// increments) and writes `png`. Returns the seconds spent rendering (without file I/O).
-// Throws std::runtime_error / std::out_of_range naming the problem.
+// Renders state `index` of the run file (with the next state for displacements, the stored
+// moduli for increments) and writes `png`. Returns the seconds spent rendering (without file
+// I/O). Throws std::runtime_error / std::out_of_range naming the problem.
 double write_state_picture(const std::string& run_file, const Scene& scene, int index, PictureRequest request,
                            const std::string& png);
+// The same for a state already in memory: `record` is state `index` of `run_file`.
+double write_state_picture(const std::string& run_file, const Scene& scene, int index, const StateRecord& record,
+                           PictureRequest request, const std::string& png);
+
+// The picture of state `index` in a sequence: OUT.png (or RUN.h5) -> OUT_00012.png (RUN_00012.png).
+std::string numbered_picture(const std::string& path, int index);
 
 }  // namespace cohdem

@@ -55,7 +55,7 @@ struct ContactLaw {
   }
 
   // Incremental tangential force, clipped by the elastic normal force. Sets *sliding when clipped.
-  // Written with selects, not branches, so that the pair kernel vectorizes.
+  // Selects, not branches: a clip that is rarely taken costs no misprediction either way.
   KOKKOS_INLINE_FUNCTION double tangential(double f_t, double slip_increment, double f_ne,
                                            bool* sliding) const {
     f_t -= p.k_t * slip_increment;

@@ -10,8 +10,7 @@ void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCe
   Vec2View s = particles.reduced_position(), v = particles.velocity(), vp = particles.predicted_velocity();
   Vec2View f = particles.force();
   ScalarView theta = particles.rotation(), omega = particles.angular_velocity();
-  ScalarView inv_m = particles.inverse_mass(), inv_inertia = particles.inverse_inertia();
-  ScalarView torque = particles.torque();
+  ScalarView m = particles.mass(), inertia = particles.inertia(), torque = particles.torque();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid, end = after;
   const double dt_over_l[2] = {dt / mid.length[0], dt / mid.length[1]};
@@ -20,14 +19,15 @@ void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCe
         double max_d2 = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
+          const double inv_m = 1.0 / m(k);
           for (int a = 0; a < 2; ++a) {
-            const double acc = kick_force<Damped>(f(k, a), v(k, a), lambda) * inv_m(k) - c.strain_rate[a] * v(k, a);
+            const double acc = kick_force<Damped>(f(k, a), v(k, a), lambda) * inv_m - c.strain_rate[a] * v(k, a);
             const double vh = v(k, a) + half * acc;
             v(k, a) = vh;
             vp(k, a) = vh + half * acc;
             s(k, a) = fold_reduced(s(k, a) + vh * dt_over_l[a]);
           }
-          const double wh = omega(k) + half * kick_force<Damped>(torque(k), omega(k), lambda) * inv_inertia(k);
+          const double wh = omega(k) + half * kick_force<Damped>(torque(k), omega(k), lambda) / inertia(k);
           omega(k) = wh;
           theta(k) += dt * wh;
           const double dx = end.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
@@ -45,7 +45,6 @@ void gather_and_kick_with(const Particles& particles, const Contacts& contacts, 
   Vec2View v = particles.velocity(), f = particles.force();
   ScalarView omega = particles.angular_velocity(), torque = particles.torque();
   ScalarView m = particles.mass(), inertia = particles.inertia();
-  ScalarView inv_m = particles.inverse_mass(), inv_inertia = particles.inverse_inertia();
   IndexView first_off = contacts.first_offset(), second_off = contacts.second_offset();
   IndexView second_pairs = contacts.second_pairs();
   Vec2View fp = contacts.pair_force(), rp = contacts.separation();
@@ -81,9 +80,10 @@ void gather_and_kick_with(const Particles& particles, const Contacts& contacts, 
           f(k, 0) = fx;
           f(k, 1) = fy;
           torque(k) = t;
-          const double vx = v(k, 0) + half * (kick_force<Damped>(fx, v(k, 0), lambda) * inv_m(k) - c.strain_rate[0] * v(k, 0));
-          const double vy = v(k, 1) + half * (kick_force<Damped>(fy, v(k, 1), lambda) * inv_m(k) - c.strain_rate[1] * v(k, 1));
-          const double w = omega(k) + half * kick_force<Damped>(t, omega(k), lambda) * inv_inertia(k);
+          const double inv_m = 1.0 / m(k);
+          const double vx = v(k, 0) + half * (kick_force<Damped>(fx, v(k, 0), lambda) * inv_m - c.strain_rate[0] * v(k, 0));
+          const double vy = v(k, 1) + half * (kick_force<Damped>(fy, v(k, 1), lambda) * inv_m - c.strain_rate[1] * v(k, 1));
+          const double w = omega(k) + half * kick_force<Damped>(t, omega(k), lambda) / inertia(k);
           v(k, 0) = vx;
           v(k, 1) = vy;
           omega(k) = w;

@@ -23,18 +23,13 @@ class Particles {
   ScalarView diameter() const { return d_; }
   ScalarView mass() const { return m_; }
   ScalarView inertia() const { return inertia_; }
-  // 1/m and 1/I, kept beside m and I so that the kicks multiply instead of divide.
-  ScalarView inverse_mass() const { return inv_m_; }
-  ScalarView inverse_inertia() const { return inv_inertia_; }
-  // Recomputes the inverses after the masses or inertias changed.
-  void update_inverses();
   Vec2View force() const { return f_; }
   ScalarView torque() const { return torque_; }
 
  private:
   int n_ = 0;
   Vec2View s_, v_, v_pred_, f_;
-  ScalarView theta_, omega_, d_, m_, inertia_, inv_m_, inv_inertia_, torque_;
+  ScalarView theta_, omega_, d_, m_, inertia_, torque_;
 };
 
 }  // namespace cohdem

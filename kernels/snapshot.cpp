@@ -76,7 +76,6 @@ void copy_to_device(const ParticleSnapshot& in, Particles& p) {
   Kokkos::deep_copy(p.mass(), m);
   Kokkos::deep_copy(p.inertia(), inertia);
   Kokkos::deep_copy(p.torque(), torque);
-  p.update_inverses();
 }
 
 ContactSnapshot copy_to_host(const Contacts& c) {

@@ -230,17 +230,7 @@ Picture force_increments(const SystemState& st, const ModuliResult& m, const Net
   Picture p;
   const Layout lay = layout_of(st, style, p);
   add_disks(st, style, lay, p);
-  std::vector<int> order(m.energy.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return m.energy[a] > m.energy[b]; });
-  const double total = std::accumulate(m.energy.begin(), m.energy.end(), 0.0);
-  std::vector<int> shown;
-  double sum = 0;
-  for (int b : order) {
-    if (sum >= 0.95 * total) break;
-    sum += m.energy[b];
-    shown.push_back(b);
-  }
+  std::vector<int> shown = most_loaded_bonds(m.energy, 0.95);
   double largest = 0;
   for (int b : shown) largest = std::max(largest, std::abs(m.dfn[b]));
   const double scale = style.force_scale > 0 ? style.force_scale : largest;

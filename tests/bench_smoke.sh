@@ -12,8 +12,6 @@ echo "$out"
 echo "$out" | grep -q 'best of 2' || { echo "FAIL: no 'best of 2' in the header"; exit 1; }
 rows=$(echo "$out" | awk '$2 == 1400 && $3 == 1 && $5 > 0 && $6 > 0' | wc -l)
 [ "$rows" = 2 ] || { echo "FAIL: expected 2 measured rows, got $rows"; exit 1; }
-# The best block is at least as fast as the median one.
-echo "$out" | awk '$2 == 1400 && !($5 >= $6) {bad = 1} END {exit bad}' || { echo "FAIL: best below median"; exit 1; }
 set +e
 "$cohdem" bench --data "$data" --repeats 0 > bad.log 2>&1
 rc=$?

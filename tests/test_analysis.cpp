@@ -87,7 +87,6 @@ TEST(Density, PowerLawFitReturnsTheExponent) {
     const double k = 0.1 * b;
     s.k.push_back(k);
     s.intensity.push_back(k < 0.5 ? 5.0 * std::pow(0.5, -1.7) : 5.0 * std::pow(k, -1.7));
-    s.modes.push_back(4);
   }
   const PowerLawFit f = fit_power_law(s, 1.0);
   EXPECT_NEAR(f.d_f, 1.7, 1e-9);
@@ -172,10 +171,10 @@ TEST(Structure, CoordinationRattlersAndX22OnAHandBuiltState) {
 TEST(Structure, ContactChangesBetweenTwoStates) {
   SystemState before = disks_at(10, {{{1, 1, 1}}, {{2, 1, 1}}, {{3, 1, 1}}, {{4, 1, 1}}});
   SystemState after = before;
-  add_pair(before, 0, 1, 1.0);
+  add_pair(before, 0, 1, 1.0);  // sorted by (i, j), as the engine stores them
+  add_pair(before, 0, 3, -0.1, kDistant);  // distant pairs are not contacts
   add_pair(before, 1, 2, 1.0);
   add_pair(before, 2, 3, 1.0);
-  add_pair(before, 0, 3, -0.1, kDistant);  // distant pairs are not contacts
   add_pair(after, 0, 1, 1.0);
   add_pair(after, 0, 3, 1.0);
   add_pair(after, 1, 2, -0.2, kDistant);
@@ -187,9 +186,16 @@ TEST(Structure, ContactChangesBetweenTwoStates) {
 }
 
 TEST(Structure, ForceHistogramIsANormalizedDensity) {
-  const Histogram h = histogram({0.1, 0.2, 0.2, 0.9, 1.5}, 7);
+  // Seven bins of width 0.2 from 0.1 to 1.5: three values in the first, one in the fourth, the
+  // largest in the last (its upper edge belongs to it); density = count / (5 x 0.2).
+  const Histogram h = histogram({0.1, 0.2, 0.2, 0.8, 1.5}, 7);
+  ASSERT_EQ(h.density.size(), 7u);
+  const double expected[7] = {3.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0};
   double integral = 0;
-  for (std::size_t b = 0; b < h.density.size(); ++b) integral += h.density[b] * (h.edges[b + 1] - h.edges[b]);
+  for (std::size_t b = 0; b < h.density.size(); ++b) {
+    EXPECT_NEAR(h.density[b], expected[b], 1e-12) << "bin " << b;
+    integral += h.density[b] * (h.edges[b + 1] - h.edges[b]);
+  }
   EXPECT_NEAR(integral, 1.0, 1e-12);
   EXPECT_DOUBLE_EQ(h.edges.front(), 0.1);
   EXPECT_DOUBLE_EQ(h.edges.back(), 1.5);

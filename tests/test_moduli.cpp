@@ -11,6 +11,8 @@
 #include "host/moduli.hpp"
 #include "host/run_file.hpp"
 #include "host/sample_run.hpp"
+#include "host/state_moduli.hpp"
+#include "host/state_picture.hpp"
 #include "host_setup.hpp"
 #include "kernels/pair_forces.hpp"
 #include "kernels/snapshot.hpp"
@@ -110,8 +112,7 @@ ElasticNetwork straight_chain(int n, double radius, double k_n, double k_t, doub
   ElasticNetwork net;
   net.disk_count = net.active_count = n;
   for (int k = 0; k < n; ++k) net.active.push_back(k);
-  net.length[0] = net.length[1] = 100.0 * n;
-  net.area = net.length[0] * net.length[1];
+  net.area = 100.0 * n * 100.0 * n;
   net.k_n = k_n;
   net.k_t = k_t;
   net.k_r = k_r;
@@ -338,27 +339,31 @@ class EquilibratedPacking : public ::testing::Test {
     stored_ = new ModuliResult(RunFile::read_moduli(path, last));
     // [output] render: a picture of every saved state beside the run file.
     EXPECT_TRUE(std::filesystem::exists(path.substr(0, path.size() - 3) + "_00000.png"));
-    EXPECT_TRUE(std::filesystem::exists(path.substr(0, path.size() - 3) + "_0000" + std::to_string(last) + ".png"));
+    EXPECT_TRUE(std::filesystem::exists(numbered_picture(path, last)));
     params_ = new ContactParams(s.contact_params());
+    scene_ = new Scene(s);
     std::filesystem::remove_all(dir);
   }
   static void TearDownTestSuite() {
     delete record_;
     delete params_;
     delete stored_;
+    delete scene_;
   }
   static StateRecord* record_;
   static ContactParams* params_;
   static ModuliResult* stored_;
+  static Scene* scene_;
 };
 StateRecord* EquilibratedPacking::record_ = nullptr;
 ContactParams* EquilibratedPacking::params_ = nullptr;
 ModuliResult* EquilibratedPacking::stored_ = nullptr;
+Scene* EquilibratedPacking::scene_ = nullptr;
 
 TEST_F(EquilibratedPacking, ReussBelowTheModulusBelowVoigt) {
   ASSERT_TRUE(record_->equilibrated);
-  // The scene's zero-force tolerance: 1e-5 F1, with F1 = P a here.
-  const ElasticNetwork net = elastic_network(record_->state, *params_, 1e-5 * record_->state.pressure);
+  // The scene's zero-force tolerance, as the program used it.
+  const ElasticNetwork net = elastic_network(record_->state, *params_, zero_force(*scene_, record_->state.pressure));
   const ModuliResult r = compute_moduli(net, {});
   ASSERT_TRUE(r.stable) << r.failed_dof;
   EXPECT_GT(r.rattlers, 0);  // a random packing has some

@@ -407,16 +407,19 @@ TEST_F(RunFileTest, ModuliRoundTripAndReplaceWithoutTouchingTheState) {
   m.dft = {1e-3, 2e-3};
   m.dgamma = {0.0, -1e-6};
   m.energy = {1.0, 2.0};
-  m.failed_dof = "";
+  m.failed_dof = "disk 3 rotation";
   m.factor_memory = 123456;
-  RunFile::write_moduli(file, 1, m);
+  RunFile::write_moduli(file, {{1, m}});
   m.c11 = 1.6e4;  // computed again: replaced
-  RunFile::write_moduli(file, 1, m);
+  RunFile::write_moduli(file, {{1, m}});
   ASSERT_TRUE(RunFile::has_moduli(file, 1));
   EXPECT_FALSE(RunFile::has_moduli(file, 0));
   const ModuliResult back = RunFile::read_moduli(file, 1);
   EXPECT_EQ(back.c11, 1.6e4);
   EXPECT_EQ(back.c12, m.c12);
+  EXPECT_EQ(back.bulk, m.bulk);
+  EXPECT_EQ(back.dft, m.dft);
+  EXPECT_EQ(back.failed_dof, m.failed_dof);
   EXPECT_EQ(back.compliance[1][0], m.compliance[1][0]);
   EXPECT_EQ(back.z2, m.z2);
   EXPECT_TRUE(back.stable);
@@ -430,9 +433,14 @@ TEST_F(RunFileTest, ModuliRoundTripAndReplaceWithoutTouchingTheState) {
   expect_same(RunFile::read_state(file, 1), make_record(2, 20, 30));
   // A bad index throws before anything is written.
   const std::string before = bytes_of(file);
-  EXPECT_THROW(RunFile::write_moduli(file, 2, m), std::out_of_range);
+  EXPECT_THROW(RunFile::write_moduli(file, {{0, m}, {2, m}}), std::out_of_range);
   EXPECT_EQ(bytes_of(file), before);
   EXPECT_FALSE(fs::exists(file + ".tmp"));
+  // Appended together with its state, in the same rewrite.
+  RunFile::append(file, make_record(3, 20, 30), {}, &m);
+  ASSERT_TRUE(RunFile::has_moduli(file, 2));
+  EXPECT_EQ(RunFile::read_moduli(file, 2).c11, m.c11);
+  expect_same(RunFile::read_state(file, 2), make_record(3, 20, 30));
 }
 
 }  // namespace

@@ -3,17 +3,12 @@
 #include <fmt/core.h>
 #include <sys/resource.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <stdexcept>
 
-#include "bench/lammps_data.hpp"
 #include "bench/peer_states.hpp"
 #include "bench/workloads.hpp"
 #include "commands.hpp"
 #include "host/moduli.hpp"
-#include "kernels/periodic_cell.hpp"
 
 namespace cohdem::app {
 namespace {
