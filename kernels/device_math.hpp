@@ -9,6 +9,7 @@ namespace cohdem::dm {
 KOKKOS_INLINE_FUNCTION double sqrt(double x) { return ::sqrt(x); }
 KOKKOS_INLINE_FUNCTION double floor(double x) { return ::floor(x); }
 KOKKOS_INLINE_FUNCTION double abs(double x) { return ::fabs(x); }
+KOKKOS_INLINE_FUNCTION double copysign(double x, double s) { return ::copysign(x, s); }
 template <class T>
 KOKKOS_INLINE_FUNCTION T min(T a, T b) { return b < a ? b : a; }
 template <class T>

@@ -15,8 +15,8 @@ namespace cohdem {
 // Branch-free: the sign of a velocity component is a coin toss in a rearranging packing, and a
 // branch on it cost a misprediction per component (half the step time of a loose state).
 KOKKOS_INLINE_FUNCTION double locally_damped(double f, double v, double lambda) {
-  const double direction = double(v > 0.0) - double(v < 0.0);
-  return f - lambda * dm::abs(f) * direction;
+  const double cut = dm::copysign(lambda * dm::abs(f), v);  // a sign-bit operation
+  return v != 0.0 ? f - cut : f;
 }
 
 // The kicks of an undamped scene skip the damping term at compile time.
