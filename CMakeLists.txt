@@ -12,6 +12,12 @@ endif()
 # CUDA-enabled Kokkos. The host layers (HDF5, CHOLMOD, FFTW, OSMesa) stay in the CPU build.
 option(COHDEM_CUDA "Build the CUDA variant (kernels, kernel tests, benchmark)" OFF)
 option(COHDEM_TESTS "Build the tests" ON)
+# COHDEM_NATIVE: the kernels compiled for the instruction set of the machine that builds them
+# (-march=native). What pays is the fused multiply-add that baseline x86-64 lacks: 5-10% on the
+# step (docs/PERFORMANCE.md), with results that differ from a baseline build by rounding. The
+# binaries then run on that kind of CPU only: turn it off to build for another machine. The
+# CUDA variant leaves it to nvcc.
+option(COHDEM_NATIVE "Compile the kernels for this machine's CPU (-march=native)" ON)
 
 include(cmake/Dependencies.cmake)
 

@@ -12,3 +12,12 @@ add_library(cohdem_kernels STATIC
 target_include_directories(cohdem_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cohdem_kernels PUBLIC Kokkos::kokkos)
 target_compile_options(cohdem_kernels PRIVATE ${COHDEM_WARNINGS} -fno-math-errno)
+# Only the kernels: the host layers gain nothing measurable, and GCC 12 warns falsely inside
+# Eigen's AVX-512 code.
+if(COHDEM_NATIVE AND NOT COHDEM_CUDA)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native COHDEM_HAS_MARCH_NATIVE)
+  if(COHDEM_HAS_MARCH_NATIVE)
+    target_compile_options(cohdem_kernels PRIVATE -march=native)
+  endif()
+endif()
