@@ -9,7 +9,8 @@ namespace cohdem {
 namespace {
 
 const std::vector<bool> kPairIsMax(kPairSlots, false);
-const std::vector<bool> kParticleIsMax = {false, false, false, false, false, false, false, true, true, true};
+const std::vector<bool> kParticleIsMax = {false, false, false, false, false, false, false, true, true, true,
+                                          false, false, false};
 
 }  // namespace
 
@@ -49,8 +50,9 @@ StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell&
     kick_and_drift(particles_, dt, mid, after, s_now, local_damping_, particle_partials_);
   }
   const StepTotals totals = forces_and_kick(dt, after, mid, max_displacement, /*kick=*/true);
-  // After the totals are read from the partials, which this reuses.
-  if (local_damping_ > 0.0) remove_mean_velocity(particles_, particle_partials_);
+  if (local_damping_ > 0.0 && totals.mass > 0.0) {
+    remove_velocity(particles_, totals.momentum[0] / totals.mass, totals.momentum[1] / totals.mass);
+  }
   return totals;
 }
 
@@ -87,6 +89,9 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   t.virial[1][1] = parts[kVirialYY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
+  t.momentum[0] = parts[kMomentumX];
+  t.momentum[1] = parts[kMomentumY];
+  t.mass = parts[kMass];
   return t;
 }
 

@@ -14,6 +14,7 @@ struct StepTotals {
   double kinetic_translation = 0.0, kinetic_rotation = 0.0;
   double free_rotation = 0.0;  // rotational energy of disks without any interacting pair
   double max_force = 0.0, max_torque = 0.0;
+  double momentum[2] = {0.0, 0.0}, mass = 0.0;  // after the kick, relative to the affine flow
   int interacting = 0;  // pairs with h < D0 (contacts and distant attractions)
   int touching = 0;     // contacts, h < 0
 };

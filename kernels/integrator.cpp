@@ -54,7 +54,7 @@ void gather_and_kick_with(const Particles& particles, const Contacts& contacts, 
   const PeriodicCell c = mid;
   Kokkos::parallel_for(
       "cohdem::gather_and_kick", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
-        double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0;
+        double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0, px = 0.0, py = 0.0, mass = 0.0;
         double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
         const int stop = dm::min(n, (chunk + 1) * kChunk);
         for (int k = chunk * kChunk; k < stop; ++k) {
@@ -88,6 +88,9 @@ void gather_and_kick_with(const Particles& particles, const Contacts& contacts, 
           v(k, 1) = vy;
           omega(k) = w;
           ke_t += 0.5 * m(k) * (vx * vx + vy * vy);
+          px += m(k) * vx;
+          py += m(k) * vy;
+          mass += m(k);
           ke_r += 0.5 * inertia(k) * w * w;
           if (!interacting) free_r += 0.5 * inertia(k) * w * w;
           max_f2 = dm::max(max_f2, fx * fx + fy * fy);
@@ -102,33 +105,18 @@ void gather_and_kick_with(const Particles& particles, const Contacts& contacts, 
         partials(chunk, kVirialYY) = wyy;
         partials(chunk, kMaxForce2) = max_f2;
         partials(chunk, kMaxTorque) = max_t;
+        partials(chunk, kMomentumX) = px;
+        partials(chunk, kMomentumY) = py;
+        partials(chunk, kMass) = mass;
       });
 }
 
 }  // namespace
 
-void remove_mean_velocity(const Particles& particles, PartialsView partials) {
-  const int n = particles.size();
+void remove_velocity(const Particles& particles, double ux, double uy) {
   Vec2View v = particles.velocity();
-  ScalarView m = particles.mass();
   Kokkos::parallel_for(
-      "cohdem::momentum", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
-        double px = 0.0, py = 0.0, mass = 0.0;
-        const int stop = dm::min(n, (chunk + 1) * kChunk);
-        for (int k = chunk * kChunk; k < stop; ++k) {
-          px += m(k) * v(k, 0);
-          py += m(k) * v(k, 1);
-          mass += m(k);
-        }
-        partials(chunk, 0) = px;
-        partials(chunk, 1) = py;
-        partials(chunk, 2) = mass;
-      });
-  const std::vector<double> sums = combine_partials(partials, std::vector<bool>(partials.extent(1), false));
-  if (sums[2] <= 0.0) return;
-  const double ux = sums[0] / sums[2], uy = sums[1] / sums[2];
-  Kokkos::parallel_for(
-      "cohdem::remove_drift", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
+      "cohdem::remove_drift", Kokkos::RangePolicy<ExecSpace>(0, particles.size()), KOKKOS_LAMBDA(int k) {
         v(k, 0) -= ux;
         v(k, 1) -= uy;
       });

@@ -25,10 +25,10 @@ KOKKOS_INLINE_FUNCTION double kick_force(double f, double v, double lambda) {
   return Damped ? locally_damped(f, v, lambda) : f;
 }
 
-// Subtracts the mass-weighted mean velocity: local damping does not conserve momentum, and a
-// uniform drift is a free mode of the periodic cell that nothing would ever stop. Sums per
-// chunk (first three columns of `particle_partials`), so thread counts give the same bits.
-void remove_mean_velocity(const Particles& particles, PartialsView particle_partials);
+// Subtracts a uniform velocity: the mass-weighted mean that gather_and_kick sums (local damping
+// does not conserve momentum, and a uniform drift is a free mode of the periodic cell that
+// nothing would ever stop).
+void remove_velocity(const Particles& particles, double ux, double uy);
 
 // First half-kick and drift: v += dt/2 a, s += dt v / L_mid, theta += dt omega; writes the
 // predicted end-of-step velocity and the largest displacement since `s_ref` (cell `after`).
@@ -38,8 +38,8 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
                     PartialsView particle_partials);
 
 // Gathers per-pair forces onto the disks in fixed order, then the second half-kick; fills the
-// kinetic energies (with the spin energy of disks free of any interaction apart) and the
-// largest unbalanced force and moment of the chunk partials.
+// kinetic energies (with the spin energy of disks free of any interaction apart), the momentum
+// and mass, and the largest unbalanced force and moment of the chunk partials.
 void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
                      const PeriodicCell& mid, double local_damping, PartialsView particle_partials);
 
