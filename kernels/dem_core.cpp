@@ -9,8 +9,13 @@ namespace cohdem {
 namespace {
 
 const std::vector<bool> kPairIsMax(kPairSlots, false);
-const std::vector<bool> kParticleIsMax = {false, false, false, false, false, false, false, true, true, true,
-                                          false, false, false};
+// The particle columns taken as maxima; all others are sums.
+std::vector<bool> particle_max_columns() {
+  std::vector<bool> is_max(kParticleSlots, false);
+  is_max[kMaxForce2] = is_max[kMaxTorque] = is_max[kMaxDisplacement2] = true;
+  return is_max;
+}
+const std::vector<bool> kParticleIsMax = particle_max_columns();
 
 }  // namespace
 

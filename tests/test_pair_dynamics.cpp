@@ -137,7 +137,8 @@ TEST(LocalDamping, KeepsTheTotalMomentumZero) {
   const double dt = 0.05 * std::sqrt(0.25 / p.k_n);
   double speed = 0.0;
   for (int k = 0; k < 3000; ++k) {
-    core.step(dt, cell, cell);
+    const StepTotals t = core.step(dt, cell, cell);
+    ASSERT_DOUBLE_EQ(t.mass, 1.0 + 0.64 + 0.25);  // the mean velocity removed is the mass-weighted one
     const ParticleSnapshot s = copy_to_host(core.particles());
     double px = 0.0, py = 0.0;
     for (int q = 0; q < 3; ++q) {
