@@ -35,6 +35,7 @@ int run_child(const BenchOptions& o) {
   cell.length[1] = peer.length[1];
   const double dt = 0.05 * std::sqrt(0.25 / params.k_n);  // the peer's time step
   core.set_local_damping(o.local_damping);
+  if (o.scalar_pairs) core.set_pair_loop(PairLoop::kScalar);
   core.evaluate(cell);
   for (int k = 0; k < 500; ++k) core.step(dt, cell, cell);  // warm-up
   const int builds_before = core.neighbor_list().builds();
@@ -60,7 +61,8 @@ int run_child(const BenchOptions& o) {
 int bench_command(const BenchOptions& o, const std::string& self) {
   if (o.child) return run_child(o);
   fmt::print("cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
-             "skin 0.1 a, local damping {}, backend {}\n", o.steps, o.repeats, o.local_damping, ExecSpace::name());
+             "skin 0.1 a, local damping {}, backend {}, pair loop {}\n", o.steps, o.repeats, o.local_damping,
+             ExecSpace::name(), pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");
   fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
              "particle-steps/s", "median", "rebuilds", "z", "pairs");
   std::map<std::pair<std::string, std::string>, std::map<int, double>> rate;
@@ -70,6 +72,7 @@ int bench_command(const BenchOptions& o, const std::string& self) {
         std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
                                       self, th, n, state, o.steps, o.repeats, o.local_damping);
         if (!o.data_dir.empty()) cmd += fmt::format(" --data '{}'", o.data_dir);
+        if (o.scalar_pairs) cmd += " --scalar-pairs";
         FILE* pipe = popen(cmd.c_str(), "r");
         if (!pipe) throw std::runtime_error("cannot start " + cmd);
         char buf[512];

@@ -57,6 +57,7 @@ struct BenchOptions {
   int steps = 20000;
   double local_damping = 0.0;  // lambda of the kicks (the shipped scenes relax with 0.3)
   int repeats = 1;            // timed blocks of `steps` per measurement: the fastest and the median
+  bool scalar_pairs = false;  // the scalar pair loop even where the build has the AVX-512 one
   bool moduli = false;        // the moduli benchmark instead of the step kernels
   std::string moduli_sizes = "1400,5600,10976,98784,113400";
   bool render = false;        // the rendering benchmark instead

@@ -119,6 +119,8 @@ int main(int argc, char** argv) {
                         "timed blocks of --steps per measurement; the fastest and the median are reported "
                         "(a shared machine's noise)")
       ->check(CLI::Range(1, 100));
+  bench_cmd->add_flag("--scalar-pairs", bench.scalar_pairs,
+                      "the scalar pair loop even where the build has the AVX-512 one (to compare them)");
   bench_cmd->add_option("--local-damping", bench.local_damping,
                         "local damping lambda of the kicks, as in the relaxations of the shipped scenes (0.3)")
       ->check(CLI::Range(0.0, 0.99));

@@ -3,6 +3,7 @@
 // a kernel or from a unit test with two disks. Sign convention: normal forces positive in
 // compression; F_T is the component along t = n rotated by +90 degrees of the force on j from i.
 #include "device_math.hpp"
+#include "lanes.hpp"
 
 namespace cohdem {
 
@@ -37,12 +38,15 @@ struct ContactLaw {
   // Largest positive gap that still interacts.
   KOKKOS_INLINE_FUNCTION double range() const { return Adhesion ? p.d0 : 0.0; }
 
-  KOKKOS_INLINE_FUNCTION double elastic(double h) const { return h < 0.0 ? -p.k_n * h : 0.0; }
+  // The pieces below take R = double (one pair) or R = Lanes (eight pairs, lanes.hpp).
+  template <class R>
+  KOKKOS_INLINE_FUNCTION R elastic(R h) const { return dm::select(h < 0.0, -p.k_n * h, R(0.0)); }
 
-  KOKKOS_INLINE_FUNCTION double attraction(double h) const {
-    if (!Adhesion) return 0.0;
-    const double ramp = -p.f0 * (1.0 - h / p.d0);
-    return h <= 0.0 ? -p.f0 : (h < p.d0 ? ramp : 0.0);
+  template <class R>
+  KOKKOS_INLINE_FUNCTION R attraction(R h) const {
+    if (!Adhesion) return R(0.0);
+    const R ramp = -p.f0 * (1.0 - h / p.d0);
+    return dm::select(h <= 0.0, R(-p.f0), dm::select(h < p.d0, ramp, R(0.0)));
   }
 
   // alpha_N = 2 zeta sqrt(m_ij K_N), constant per pair (the kernel reads it precomputed).
@@ -50,16 +54,17 @@ struct ContactLaw {
     return 2.0 * p.zeta * dm::sqrt(m_i * m_j / (m_i + m_j) * p.k_n);
   }
   // F_N^v = -alpha_N dh/dt; acts only in contact.
-  KOKKOS_INLINE_FUNCTION double viscous(double h, double h_rate, double alpha) const {
-    return h < 0.0 ? -alpha * h_rate : 0.0;
+  template <class R>
+  KOKKOS_INLINE_FUNCTION R viscous(R h, R h_rate, R alpha) const {
+    return dm::select(h < 0.0, -alpha * h_rate, R(0.0));
   }
 
   // Incremental tangential force, clipped by the elastic normal force. Sets *sliding when clipped.
   // Selects, not branches: a clip that is rarely taken costs no misprediction either way.
-  KOKKOS_INLINE_FUNCTION double tangential(double f_t, double slip_increment, double f_ne,
-                                           bool* sliding) const {
-    f_t -= p.k_t * slip_increment;
-    const double bound = p.mu * f_ne;
+  template <class R, class Mask>
+  KOKKOS_INLINE_FUNCTION R tangential(R f_t, R slip_increment, R f_ne, Mask* sliding) const {
+    f_t = f_t - p.k_t * slip_increment;
+    const R bound = p.mu * f_ne;
     *sliding = dm::abs(f_t) > bound;
     return dm::min(dm::max(f_t, -bound), bound);
   }
@@ -83,14 +88,14 @@ struct ContactLaw {
   }
 
   // Incremental rolling moment from the relative rotation increment (omega_i - omega_j) dt.
-  KOKKOS_INLINE_FUNCTION double rolling_moment(double gamma, double rotation_increment, double f_ne,
-                                               bool* limit) const {
+  template <class R, class Mask>
+  KOKKOS_INLINE_FUNCTION R rolling_moment(R gamma, R rotation_increment, R f_ne, Mask* limit) const {
     if (!Rolling) {
-      *limit = false;
-      return 0.0;
+      *limit = Mask{};  // false
+      return R(0.0);
     }
-    gamma -= p.k_r * rotation_increment;
-    const double bound = p.mu_r * f_ne;
+    gamma = gamma - p.k_r * rotation_increment;
+    const R bound = p.mu_r * f_ne;
     *limit = dm::abs(gamma) > bound;
     return dm::min(dm::max(gamma, -bound), bound);
   }

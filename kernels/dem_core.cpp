@@ -39,7 +39,7 @@ void DemCore::ensure_partials() {
 }
 
 StepTotals DemCore::evaluate(const PeriodicCell& cell, double increment_dt) {
-  Kokkos::deep_copy(particles_.predicted_velocity(), particles_.velocity());
+  pack_kinematics(particles_);
   return forces_and_kick(increment_dt, cell, cell, 0.0, /*kick=*/false);
 }
 
@@ -75,7 +75,7 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
   PeriodicCell at_end = cell;
   at_end.strain_rate[0] = mid.strain_rate[0];
   at_end.strain_rate[1] = mid.strain_rate[1];
-  compute_pair_forces(params_, particles_, contacts_, at_end, dt, pair_partials_);
+  compute_pair_forces(params_, particles_, contacts_, at_end, dt, pair_partials_, pair_loop_);
   gather_and_kick(particles_, contacts_, kick ? dt : 0.0, mid, local_damping_, particle_partials_);
 
   StepTotals t;

@@ -4,6 +4,7 @@
 #include "chunk_sums.hpp"
 #include "contact_law.hpp"
 #include "neighbor_list.hpp"
+#include "pair_forces.hpp"
 #include "snapshot.hpp"
 
 namespace cohdem {
@@ -34,6 +35,9 @@ class DemCore {
   void set_local_damping(double lambda) { local_damping_ = lambda; }
   double local_damping() const { return local_damping_; }
 
+  // Which loop evaluates the pairs (pair_forces.hpp); the best the build has by default.
+  void set_pair_loop(PairLoop loop) { pair_loop_ = loop; }
+
   // Replaces the contact history (restart); the next evaluation rebuilds the list around it.
   void set_contacts(const ContactSnapshot& contacts);
 
@@ -58,6 +62,7 @@ class DemCore {
   PartialsView pair_partials_, particle_partials_;
   bool list_valid_ = false;
   double local_damping_ = 0.0;
+  PairLoop pair_loop_ = PairLoop::kBest;
 };
 
 }  // namespace cohdem

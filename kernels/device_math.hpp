@@ -10,6 +10,10 @@ KOKKOS_INLINE_FUNCTION double sqrt(double x) { return ::sqrt(x); }
 KOKKOS_INLINE_FUNCTION double floor(double x) { return ::floor(x); }
 KOKKOS_INLINE_FUNCTION double abs(double x) { return ::fabs(x); }
 KOKKOS_INLINE_FUNCTION double copysign(double x, double s) { return ::copysign(x, s); }
+// c ? a : b, spelled so that the contact law reads the same for one pair (bool) and for a
+// vector of pairs (lanes.hpp).
+template <class T>
+KOKKOS_INLINE_FUNCTION T select(bool c, T a, T b) { return c ? a : b; }
 template <class T>
 KOKKOS_INLINE_FUNCTION T min(T a, T b) { return b < a ? b : a; }
 template <class T>

@@ -6,11 +6,12 @@ namespace {
 template <bool Damped>
 void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCell& mid,
                          const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
+  using C = KinematicsColumn;
   const int n = particles.size();
-  Vec2View s = particles.reduced_position(), v = particles.velocity(), vp = particles.predicted_velocity();
-  Vec2View f = particles.force();
-  ScalarView theta = particles.rotation(), omega = particles.angular_velocity();
+  Vec2View s = particles.reduced_position(), v = particles.velocity(), f = particles.force();
+  ScalarView theta = particles.rotation(), omega = particles.angular_velocity(), d = particles.diameter();
   ScalarView m = particles.mass(), inertia = particles.inertia(), torque = particles.torque();
+  const KinematicsView kin = particles.kinematics();
   const double half = 0.5 * dt;
   const PeriodicCell c = mid, end = after;
   const double dt_over_l[2] = {dt / mid.length[0], dt / mid.length[1]};
@@ -24,12 +25,17 @@ void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCe
             const double acc = kick_force<Damped>(f(k, a), v(k, a), lambda) * inv_m - c.strain_rate[a] * v(k, a);
             const double vh = v(k, a) + half * acc;
             v(k, a) = vh;
-            vp(k, a) = vh + half * acc;
-            s(k, a) = fold_reduced(s(k, a) + vh * dt_over_l[a]);
+            const double sa = fold_reduced(s(k, a) + vh * dt_over_l[a]);
+            s(k, a) = sa;
+            kin(k, C::kSx + a) = sa;
+            kin(k, C::kVx + a) = vh;
+            kin(k, C::kPredictedVx + a) = vh + half * acc;
           }
           const double wh = omega(k) + half * kick_force<Damped>(torque(k), omega(k), lambda) / inertia(k);
           omega(k) = wh;
           theta(k) += dt * wh;
+          kin(k, C::kOmega) = wh;
+          kin(k, C::kRadius) = 0.5 * d(k);
           const double dx = end.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
           const double dy = end.length[1] * PeriodicCell::wrap_reduced(s(k, 1) - s_ref(k, 1));
           max_d2 = dm::max(max_d2, dx * dx + dy * dy);

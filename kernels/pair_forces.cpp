@@ -1,24 +1,31 @@
 #include "pair_forces.hpp"
 
 #include "features.hpp"
+#include "pair_lanes.hpp"
 
 namespace cohdem {
 
+bool pair_lanes_available() {
+#if defined(COHDEM_LANES)
+  return true;
+#else
+  return false;
+#endif
+}
+
 void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
-                         const PeriodicCell& cell, double dt, PartialsView pair_partials) {
+                         const PeriodicCell& cell, double dt, PartialsView pair_partials, PairLoop loop) {
+  const bool lanes = loop == PairLoop::kBest && pair_lanes_available();
   with_contact_law(params, [&](auto law) {
     using Law = decltype(law);
-    const PairForceKernel<Law> kernel{law, cell, dt,
-                                      particles.reduced_position(), particles.velocity(),
-                                      particles.predicted_velocity(), particles.angular_velocity(),
-                                      particles.diameter(),
+    const PairForceKernel<Law> kernel{law, cell, dt, particles.kinematics(),
                                       contacts.first_index(), contacts.second_index(),
                                       contacts.tangential_force(), contacts.rolling_moment(),
                                       contacts.normal_force(), contacts.torque_on_first(),
                                       contacts.torque_on_second(), contacts.dashpot(),
                                       contacts.tangential_dashpot(), contacts.rolling_dashpot(),
                                       contacts.pair_force(), contacts.separation(),
-                                      contacts.state(), pair_partials, contacts.size()};
+                                      contacts.state(), pair_partials, contacts.size(), lanes};
     Kokkos::parallel_for("cohdem::pair_forces",
                          Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())), kernel);
   });

@@ -2,46 +2,74 @@
 // The contact kernel: one pass over the candidate pairs that evaluates the contact law, updates
 // the history and writes per-pair forces, torques and separations, plus chunk pair counts.
 #include "chunk_sums.hpp"
-#include "contact_law.hpp"
 #include "contacts.hpp"
+#include "pair_response.hpp"
 #include "particles.hpp"
-#include "periodic_cell.hpp"
 
 namespace cohdem {
 
-// Evaluates all pairs at the current positions. `dt` scales the tangential and rolling
-// increments (the half-step velocities times dt are the displacements of the step); dt = 0
-// evaluates without updating the history.
+// Which loop evaluates the pairs: eight at a time in AVX-512 lanes where the build has them
+// (pair_lanes.hpp), or one at a time. Both apply the same law (pair_response.hpp); they differ
+// only in the rounding of the fused multiply-adds the compiler forms.
+enum class PairLoop { kBest, kScalar };
+
+// Whether this build has the AVX-512 loop.
+bool pair_lanes_available();
+
+// Evaluates all pairs at the current positions (Particles::kinematics()). `dt` scales the
+// tangential and rolling increments (the half-step velocities times dt are the displacements of
+// the step); dt = 0 evaluates without updating the history.
 void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
-                         const PeriodicCell& cell, double dt, PartialsView pair_partials);
+                         const PeriodicCell& cell, double dt, PartialsView pair_partials,
+                         PairLoop loop = PairLoop::kBest);
 
 // Fills the per-pair constants (dashpot coefficients) after a neighbor build.
 void compute_pair_constants(const ContactParams& params, const Particles& particles, Contacts& contacts);
+
+// The eight-lane loop over pairs [begin, end) of a chunk (pair_lanes.hpp).
+template <bool Dashpots, class Kernel>
+void evaluate_lanes(const Kernel& k, int begin, int end, int& interacting, int& touching);
 
 template <class Law>
 struct PairForceKernel {
   Law law;
   PeriodicCell cell;
   double dt;
-  Vec2View s, v, v_pred;
-  ScalarView omega, d;
+  KinematicsView kin;
   IndexView pi, pj;
   ScalarView f_t, gamma, f_n, torque_i, torque_j, alpha, alpha_t, alpha_r;
   Vec2View f_pair, r_pair;
   StateView state;
   PartialsView partials;
   int n_pairs;
+  bool lanes;  // the AVX-512 loop (only where the build has it)
 
   KOKKOS_INLINE_FUNCTION void operator()(int chunk) const {
     const int begin = chunk * kChunk, end = dm::min(n_pairs, begin + kChunk);
     int interacting = 0, touching = 0;
-    if (law.extra_dashpots()) {
+    const bool dashpots = law.extra_dashpots();
+#if defined(COHDEM_LANES)
+    if (lanes) {
+      if (dashpots) {
+        evaluate_lanes<true>(*this, begin, end, interacting, touching);
+      } else {
+        evaluate_lanes<false>(*this, begin, end, interacting, touching);
+      }
+    } else
+#endif
+    if (dashpots) {
       evaluate<true>(begin, end, interacting, touching);
     } else {
       evaluate<false>(begin, end, interacting, touching);
     }
     partials(chunk, kInteracting) = interacting;
     partials(chunk, kTouching) = touching;
+  }
+
+  KOKKOS_INLINE_FUNCTION DiskKinematics<double> disk(int k) const {
+    using C = KinematicsColumn;
+    return {kin(k, C::kSx), kin(k, C::kSy), kin(k, C::kVx), kin(k, C::kVy),
+            kin(k, C::kPredictedVx), kin(k, C::kPredictedVy), kin(k, C::kOmega), kin(k, C::kRadius)};
   }
 
   KOKKOS_INLINE_FUNCTION void clear(int p) const {
@@ -57,63 +85,34 @@ struct PairForceKernel {
     state(p) = kNoInteraction;
   }
 
-  // Pairs out of reach leave early (most candidate pairs of a loose state). For the others the
-  // contact and distant cases are chosen by selects, not branches. (A branch-free loop that the
-  // compiler vectorizes, measured, was no faster: docs/PERFORMANCE.md.)
+  // Pairs out of reach leave early (most candidate pairs of a loose state).
   template <bool Dashpots>
   KOKKOS_INLINE_FUNCTION void evaluate(int begin, int end, int& interacting_out, int& touching_out) const {
     int interacting = 0, touching = 0;
     for (int p = begin; p < end; ++p) {
-      const int i = pi(p), j = pj(p);
-      double rx, ry;
-      cell.separation(s(i, 0), s(i, 1), s(j, 0), s(j, 1), rx, ry);
-      const double ri = 0.5 * d(i), rj = 0.5 * d(j);
-      const double reach = ri + rj + law.range();
-      const double r2 = rx * rx + ry * ry;
-      if (r2 >= reach * reach) {
+      const DiskKinematics<double> a = disk(pi(p)), b = disk(pj(p));
+      const PairGeometry<double> g = pair_geometry(law, cell, a, b);
+      if (!(g.r2 < g.reach * g.reach)) {
         clear(p);
         continue;
       }
-      const double dist = dm::sqrt(r2);
-      const double inv_dist = 1.0 / dist;
-      const double nx = rx * inv_dist, ny = ry * inv_dist;  // from i to j
-      const double tx = -ny, ty = nx;
-      const double h = dist - ri - rj;
-      const bool in_contact = h < 0.0;
-      double ux, uy;
-      cell.affine_velocity(rx, ry, ux, uy);
-      // Contact-point velocity of j relative to i over the step (half-step velocities).
-      const double vrx = v(j, 0) - v(i, 0) + ux, vry = v(j, 1) - v(i, 1) + uy;
-      const double slip = (vrx * tx + vry * ty) - (omega(i) * ri + omega(j) * rj);
-      const double spin = omega(i) - omega(j);
-      // Normal rate at the end of the step, for the dashpot.
-      const double h_rate = (v_pred(j, 0) - v_pred(i, 0) + ux) * nx + (v_pred(j, 1) - v_pred(i, 1) + uy) * ny;
-      const double fne = law.elastic(h);
-      // A distant pair (h >= 0) has fne = 0 and no dashpot: its normal force is the attraction.
-      const double fn = fne + law.attraction(h) + law.viscous(h, h_rate, alpha(p));
-      bool sliding, rolling_limit;
-      const double ft_spring = law.tangential(f_t(p), slip * dt, fne, &sliding);
-      const double g_spring = law.rolling_moment(gamma(p), spin * dt, fne, &rolling_limit);
-      double ft = in_contact ? ft_spring : 0.0;  // the history holds the spring part only
-      const double g = in_contact ? g_spring : 0.0;
-      f_t(p) = ft;
-      gamma(p) = g;
-      double g_viscous = 0.0;
-      if (Dashpots) {
-        ft += in_contact && !sliding ? -(alpha_t(p) * slip) : 0.0;
-        g_viscous = in_contact && !rolling_limit ? -(alpha_r(p) * spin) : 0.0;
-      }
-      f_n(p) = fn;
-      f_pair(p, 0) = fn * nx + ft * tx;  // on j from i
-      f_pair(p, 1) = fn * ny + ft * ty;
-      torque_i(p) = -ri * ft + g + g_viscous;
-      torque_j(p) = -rj * ft - g - g_viscous;
-      r_pair(p, 0) = rx;
-      r_pair(p, 1) = ry;
-      const int contact_state = kContact | (sliding ? kSliding : 0) | (Law::rolling && rolling_limit ? kRollingLimit : 0);
-      state(p) = static_cast<unsigned char>(in_contact ? contact_state : kDistant);
+      const PairHistory<double> old{f_t(p), gamma(p), alpha(p), Dashpots ? alpha_t(p) : 0.0,
+                                    Dashpots ? alpha_r(p) : 0.0};
+      const PairResponse<double, bool> r = respond<Dashpots>(law, cell, dt, g, a, b, old);
+      f_t(p) = r.f_t;
+      gamma(p) = r.gamma;
+      f_n(p) = r.f_n;
+      f_pair(p, 0) = r.fx;
+      f_pair(p, 1) = r.fy;
+      torque_i(p) = r.torque_i;
+      torque_j(p) = r.torque_j;
+      r_pair(p, 0) = g.rx;
+      r_pair(p, 1) = g.ry;
+      const int contact_state =
+          kContact | (r.sliding ? kSliding : 0) | (Law::rolling && r.rolling_limit ? kRollingLimit : 0);
+      state(p) = static_cast<unsigned char>(r.contact ? contact_state : kDistant);
       ++interacting;
-      touching += in_contact ? 1 : 0;
+      touching += r.contact ? 1 : 0;
     }
     interacting_out = interacting;
     touching_out = touching;

@@ -6,7 +6,6 @@ void Particles::resize(int n) {
   n_ = n;
   s_ = Vec2View("reduced_position", n);
   v_ = Vec2View("velocity", n);
-  v_pred_ = Vec2View("predicted_velocity", n);
   f_ = Vec2View("force", n);
   theta_ = ScalarView("rotation", n);
   omega_ = ScalarView("angular_velocity", n);
@@ -14,6 +13,23 @@ void Particles::resize(int n) {
   m_ = ScalarView("mass", n);
   inertia_ = ScalarView("inertia", n);
   torque_ = ScalarView("torque", n);
+  kinematics_ = KinematicsView("kinematics", n);
+}
+
+void pack_kinematics(const Particles& particles) {
+  using C = KinematicsColumn;
+  const KinematicsView kin = particles.kinematics();
+  const Vec2View s = particles.reduced_position(), v = particles.velocity();
+  const ScalarView omega = particles.angular_velocity(), d = particles.diameter();
+  Kokkos::parallel_for(
+      "cohdem::pack_kinematics", Kokkos::RangePolicy<ExecSpace>(0, particles.size()), KOKKOS_LAMBDA(int k) {
+        kin(k, C::kSx) = s(k, 0);
+        kin(k, C::kSy) = s(k, 1);
+        kin(k, C::kVx) = kin(k, C::kPredictedVx) = v(k, 0);
+        kin(k, C::kVy) = kin(k, C::kPredictedVy) = v(k, 1);
+        kin(k, C::kOmega) = omega(k);
+        kin(k, C::kRadius) = 0.5 * d(k);
+      });
 }
 
 }  // namespace cohdem

@@ -4,6 +4,12 @@
 
 namespace cohdem {
 
+// Columns of Particles::kinematics(): one row of eight doubles (one cache line) per disk.
+struct KinematicsColumn {
+  enum : int { kSx, kSy, kVx, kVy, kPredictedVx, kPredictedVy, kOmega, kRadius, kCount };
+};
+using KinematicsView = Kokkos::View<double* [KinematicsColumn::kCount], Kokkos::LayoutRight, MemSpace>;
+
 class Particles {
  public:
   Particles() = default;
@@ -16,8 +22,6 @@ class Particles {
   Vec2View reduced_position() const { return s_; }
   // Velocities relative to the affine flow of the cell (real units).
   Vec2View velocity() const { return v_; }
-  // Velocity predicted at the end of the step, seen by the normal dashpot.
-  Vec2View predicted_velocity() const { return v_pred_; }
   ScalarView rotation() const { return theta_; }
   ScalarView angular_velocity() const { return omega_; }
   ScalarView diameter() const { return d_; }
@@ -25,11 +29,20 @@ class Particles {
   ScalarView inertia() const { return inertia_; }
   Vec2View force() const { return f_; }
   ScalarView torque() const { return torque_; }
+  // What the pair kernel reads of each disk, a row per disk so that one load brings a disk:
+  // reduced position, half-step velocity, the velocity predicted at the end of the step (seen by
+  // the normal dashpot; it lives only here), angular velocity, radius. Written by the first kick
+  // and drift of each step, and by pack_kinematics.
+  KinematicsView kinematics() const { return kinematics_; }
 
  private:
   int n_ = 0;
-  Vec2View s_, v_, v_pred_, f_;
+  Vec2View s_, v_, f_;
   ScalarView theta_, omega_, d_, m_, inertia_, torque_;
+  KinematicsView kinematics_;
 };
+
+// Fills the kinematics rows from the state, with the predicted velocity equal to the velocity.
+void pack_kinematics(const Particles& particles);
 
 }  // namespace cohdem

@@ -13,21 +13,23 @@ struct PeriodicCell {
 
   // Nearest-image wrap of a reduced separation of two points of [0, 1) into [-1/2, 1/2).
   // Comparisons, not floor(): floor is a library call on baseline x86-64 and dominated the
-  // pair kernel.
-  KOKKOS_INLINE_FUNCTION static double wrap_reduced(double ds) {
-    ds = ds >= 0.5 ? ds - 1.0 : ds;
-    return ds < -0.5 ? ds + 1.0 : ds;
+  // pair kernel. R is double, or Lanes for eight pairs (lanes.hpp).
+  template <class R>
+  KOKKOS_INLINE_FUNCTION static R wrap_reduced(R ds) {
+    ds = dm::select(ds >= 0.5, ds - 1.0, ds);
+    return dm::select(ds < -0.5, ds + 1.0, ds);
   }
 
   // Real separation r_j - r_i from reduced positions (nearest image).
-  KOKKOS_INLINE_FUNCTION void separation(double sxi, double syi, double sxj, double syj,
-                                         double& rx, double& ry) const {
+  template <class R>
+  KOKKOS_INLINE_FUNCTION void separation(R sxi, R syi, R sxj, R syj, R& rx, R& ry) const {
     rx = length[0] * wrap_reduced(sxj - sxi);
     ry = length[1] * wrap_reduced(syj - syi);
   }
 
   // Velocity of the affine flow at separation r: (dL/dt L^-1) r.
-  KOKKOS_INLINE_FUNCTION void affine_velocity(double rx, double ry, double& ux, double& uy) const {
+  template <class R>
+  KOKKOS_INLINE_FUNCTION void affine_velocity(R rx, R ry, R& ux, R& uy) const {
     ux = strain_rate[0] * rx;
     uy = strain_rate[1] * ry;
   }

@@ -68,7 +68,6 @@ void copy_to_device(const ParticleSnapshot& in, Particles& p) {
   }
   Kokkos::deep_copy(p.reduced_position(), s);
   Kokkos::deep_copy(p.velocity(), v);
-  Kokkos::deep_copy(p.predicted_velocity(), v);
   Kokkos::deep_copy(p.force(), f);
   Kokkos::deep_copy(p.rotation(), theta);
   Kokkos::deep_copy(p.angular_velocity(), omega);
@@ -76,6 +75,7 @@ void copy_to_device(const ParticleSnapshot& in, Particles& p) {
   Kokkos::deep_copy(p.mass(), m);
   Kokkos::deep_copy(p.inertia(), inertia);
   Kokkos::deep_copy(p.torque(), torque);
+  pack_kinematics(p);
 }
 
 ContactSnapshot copy_to_host(const Contacts& c) {

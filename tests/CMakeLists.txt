@@ -20,6 +20,7 @@ endfunction()
 # Kernel tests (also built in the CUDA variant).
 cohdem_add_test(test_pair_dynamics SOURCES test_pair_dynamics.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_contact_law SOURCES test_contact_law.cpp LIBS cohdem_kernels)
+cohdem_add_test(test_pair_loops SOURCES test_pair_loops.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_conservation SOURCES test_conservation.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_spatial_order SOURCES test_spatial_order.cpp LIBS cohdem_kernels)

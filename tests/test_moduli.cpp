@@ -230,7 +230,10 @@ Eigen::VectorXd kernel_increments(const SystemState& st, const ElasticNetwork& n
     }
     Particles particles;
     copy_to_device(ps, particles);
-    Kokkos::deep_copy(particles.predicted_velocity(), 0.0);
+    const auto predicted = Kokkos::subview(particles.kinematics(), Kokkos::ALL(),
+                                           std::make_pair(int(KinematicsColumn::kPredictedVx),
+                                                          int(KinematicsColumn::kPredictedVy) + 1));
+    Kokkos::deep_copy(predicted, 0.0);
     Contacts contacts;
     copy_to_device(st.contacts, n, contacts);
     compute_pair_constants(p, particles, contacts);
