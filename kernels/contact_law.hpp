@@ -3,7 +3,7 @@
 // a kernel or from a unit test with two disks. Sign convention: normal forces positive in
 // compression; F_T is the component along t = n rotated by +90 degrees of the force on j from i.
 #include "device_math.hpp"
-#include "lanes.hpp"
+#include "lanes.hpp"  // the dm:: overloads for Lanes, found where the templates are defined
 
 namespace cohdem {
 

@@ -1,5 +1,7 @@
 #include "pair_forces.hpp"
 
+#include <stdexcept>
+
 #include "features.hpp"
 #include "pair_lanes.hpp"
 
@@ -16,6 +18,11 @@ bool pair_lanes_available() {
 void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
                          const PeriodicCell& cell, double dt, PartialsView pair_partials, PairLoop loop) {
   const bool lanes = loop == PairLoop::kBest && pair_lanes_available();
+  // The lane loop addresses rows through raw pointers: they must be unpadded.
+  if (lanes && (particles.kinematics().stride(0) != KinematicsColumn::kCount || contacts.pair_force().stride(0) != 2 ||
+                contacts.separation().stride(0) != 2)) {
+    throw std::logic_error("compute_pair_forces: padded kinematics or pair rows");
+  }
   with_contact_law(params, [&](auto law) {
     using Law = decltype(law);
     const PairForceKernel<Law> kernel{law, cell, dt, particles.kinematics(),

@@ -2,6 +2,7 @@
 // The rectangular periodic cell as a trivially copyable value: lengths and strain rates.
 #include <Kokkos_Core.hpp>
 #include "device_math.hpp"
+#include "lanes.hpp"  // the dm:: overloads for Lanes, found where the templates are defined
 
 namespace cohdem {
 
