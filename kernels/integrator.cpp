@@ -9,7 +9,7 @@ void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCe
   using C = KinematicsColumn;
   const int n = particles.size();
   Vec2View s = particles.reduced_position(), v = particles.velocity(), f = particles.force();
-  ScalarView theta = particles.rotation(), omega = particles.angular_velocity(), d = particles.diameter();
+  ScalarView theta = particles.rotation(), omega = particles.angular_velocity();
   ScalarView m = particles.mass(), inertia = particles.inertia(), torque = particles.torque();
   const KinematicsView kin = particles.kinematics();
   const double half = 0.5 * dt;
@@ -35,7 +35,6 @@ void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCe
           omega(k) = wh;
           theta(k) += dt * wh;
           kin(k, C::kOmega) = wh;
-          kin(k, C::kRadius) = 0.5 * d(k);
           const double dx = end.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
           const double dy = end.length[1] * PeriodicCell::wrap_reduced(s(k, 1) - s_ref(k, 1));
           max_d2 = dm::max(max_d2, dx * dx + dy * dy);

@@ -31,8 +31,9 @@ KOKKOS_INLINE_FUNCTION double kick_force(double f, double v, double lambda) {
 void remove_velocity(const Particles& particles, double ux, double uy);
 
 // First half-kick and drift: v += dt/2 a, s += dt v / L_mid, theta += dt omega; writes the
-// kinematics rows the pair kernel reads (with the predicted end-of-step velocity) and the
-// largest displacement since `s_ref` (cell `after`).
+// kinematics rows the pair kernel reads (all but the radius, which only pack_kinematics writes;
+// with the predicted end-of-step velocity) and the largest displacement since `s_ref` (cell
+// `after`).
 // `mid` carries the mid-step lengths and strain rates.
 void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
                     const PeriodicCell& after, Vec2View s_ref, double local_damping,

@@ -31,8 +31,9 @@ class Particles {
   ScalarView torque() const { return torque_; }
   // What the pair kernel reads of each disk, a row per disk so that one load brings a disk:
   // reduced position, half-step velocity, the velocity predicted at the end of the step (seen by
-  // the normal dashpot; it lives only here), angular velocity, radius. Written by the first kick
-  // and drift of each step, and by pack_kinematics.
+  // the normal dashpot; it lives only here), angular velocity, radius. Written by pack_kinematics
+  // (copy_to_device and DemCore::evaluate call it: the only ways the state changes from outside),
+  // then by the first kick and drift of each step, which leaves the radius as it is.
   KinematicsView kinematics() const { return kinematics_; }
 
  private:

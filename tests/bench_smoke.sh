@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `cohdem bench` on the smallest peer state: a few steps, two timed blocks, one measured rate per
-# line, the scalar pair loop on request, and a bad repeat count refused with exit status 2. Skipped (77) without the peer states.
+# line, the scalar pair loop on request, and a bad repeat count refused with exit status 2.
+# Skipped (77) without the peer states.
 # usage: bench_smoke.sh COHDEM SOURCE_DIR
 set -euo pipefail
 cohdem=$1

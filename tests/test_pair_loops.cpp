@@ -131,13 +131,17 @@ TEST_P(PairLoops, LanesMatchScalar) {
   // The system has pairs out of reach, distant (with adhesion), touching, sliding and rolling.
   EXPECT_LT(scalar.interacting, n_pairs / 2);
   EXPECT_GT(scalar.touching, 100);
-  int sliding = 0, rolling = 0;
+  int sliding = 0, rolling = 0, distant = 0;
   for (int p = 0; p < n_pairs; ++p) {
     ASSERT_EQ(int(scalar.state(p)), int(lanes.state(p))) << "pair " << p;
     sliding += (scalar.state(p) & kSliding) ? 1 : 0;
     rolling += (scalar.state(p) & kRollingLimit) ? 1 : 0;
+    distant += scalar.state(p) == kDistant ? 1 : 0;
   }
   EXPECT_GT(sliding, 10);
+  if (GetParam().adhesion) {
+    EXPECT_GT(distant, 0);
+  }
   if (GetParam().rolling) {
     EXPECT_GT(rolling, 10);
   }
