@@ -27,13 +27,16 @@ EquilibriumCriterion::EquilibriumCriterion(const EquilibriumSpec& tol, double f0
   kinetic_tol_ = tol.kinetic * f1 * a;
 }
 
-EquilibriumCheck EquilibriumCriterion::check(const StepTotals& totals, const double stress[2][2],
+EquilibriumCheck EquilibriumCriterion::check(const StepTotals& totals, const StaticBalance& balance, double area,
                                              int n_particles) const {
   EquilibriumCheck c;
-  c.max_force = totals.max_force;
-  c.max_moment = totals.max_torque;
-  c.stress_error = std::max(std::abs(stress[0][0] - pressure_), std::abs(stress[1][1] - pressure_));
-    // A disk with no interacting pair spins freely forever (nothing can brake it) and carries no
+  c.max_force = balance.max_force;
+  c.max_moment = balance.max_moment;
+  c.max_dashpot_force = balance.max_dashpot_force;
+  c.max_dashpot_moment = balance.max_dashpot_moment;
+  c.stress_error = std::max(std::abs(balance.virial[0][0] / area - pressure_),
+                            std::abs(balance.virial[1][1] / area - pressure_));
+  // A disk with no interacting pair spins freely forever (nothing can brake it) and carries no
   // force: its spin does not count against equilibrium (docs/NUMERICS.md).
   c.kinetic_per_grain = (totals.kinetic_translation + totals.kinetic_rotation - totals.free_rotation) / n_particles;
   c.force = c.max_force < force_tol_;

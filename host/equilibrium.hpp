@@ -7,9 +7,12 @@
 
 namespace cohdem {
 
+// Criteria 1-3 are taken on the static forces (kernels/static_balance.hpp); the dashpot share
+// of the net forces is measured beside them, for the record.
 struct EquilibriumCheck {
   bool force = false, moment = false, stress = false, kinetic = false;
   double max_force = 0, max_moment = 0, stress_error = 0, kinetic_per_grain = 0;  // measured
+  double max_dashpot_force = 0, max_dashpot_moment = 0;
   bool converged() const { return force && moment && stress && kinetic; }
   std::string failed() const;  // names of the criteria that do not hold, "" if none
 };
@@ -20,7 +23,9 @@ class EquilibriumCriterion {
   EquilibriumCriterion(const EquilibriumSpec& tolerances, double f0, double pressure, double a,
                        bool stress_controlled);
 
-  EquilibriumCheck check(const StepTotals& totals, const double stress[2][2], int n_particles) const;
+  // `totals` of the last step (kinetic energies), `balance` at the same configuration, `area` of
+  // the cell (the stress of the static forces is balance.virial / area).
+  EquilibriumCheck check(const StepTotals& totals, const StaticBalance& balance, double area, int n_particles) const;
 
   double force_tolerance() const { return force_tol_; }
   double moment_tolerance() const { return moment_tol_; }

@@ -43,6 +43,15 @@ constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {
     {"max_force", &TimeSeriesRow::max_force}, {"max_moment", &TimeSeriesRow::max_moment},
     {"z", &TimeSeriesRow::z}};
 
+using MeasureField = double EquilibriumMeasures::*;
+constexpr std::pair<const char*, MeasureField> kMeasureFields[] = {
+    {"max_static_force", &EquilibriumMeasures::max_force},
+    {"max_static_moment", &EquilibriumMeasures::max_moment},
+    {"stress_error", &EquilibriumMeasures::stress_error},
+    {"kinetic_per_grain", &EquilibriumMeasures::kinetic_per_grain},
+    {"max_dashpot_force", &EquilibriumMeasures::max_dashpot_force},
+    {"max_dashpot_moment", &EquilibriumMeasures::max_dashpot_moment}};
+
 constexpr const char* kFormat = "cohdem-run";
 constexpr hsize_t kSeriesChunk = 1024;  // rows per chunk: 8 KiB, a few appends' worth
 
@@ -83,6 +92,7 @@ void write_state(const Io& io, hid_t file, const StateRecord& r) {
   write_attr(io, g, "cell_length", s.cell.length, {2});
   write_attr(io, g, "cell_rate", s.cell.rate, {2});
   write_attr(io, g, "stress", &s.stress[0][0], {2, 2});
+  for (const auto& [name, field] : kMeasureFields) write_attr(io, g, name, &(r.measures.*field));
   Handle particles = create_group(io, g, "particles");
   for (const auto& [field, array] : kParticleArrays) write_array(io, particles, field, s.particles.*array);
   Handle contacts = create_group(io, g, "contacts");
@@ -180,9 +190,15 @@ Handle open_run(const Io& io, unsigned flags) {
   if (H5Aexists(file, "format") <= 0 || read_string_attr(io, file, "format") != kFormat)
     fail(io.path, std::string("not a cohdem run file (no attribute format = \"") + kFormat + "\")");
   const int version = read_attr<int>(io, file, "format_version");
-  if (version != RunFile::format_version)
-    fail(io.path, "unsupported format_version " + std::to_string(version) + " (this build reads " +
-                      std::to_string(RunFile::format_version) + ")");
+  // An older file is read, never extended: its states would mean other things than the new ones.
+  const bool writing = flags != H5F_ACC_RDONLY;
+  const int oldest = writing ? RunFile::format_version : RunFile::oldest_readable_version;
+  if (version < oldest || version > RunFile::format_version)
+    fail(io.path, "unsupported format_version " + std::to_string(version) + " (this build " +
+                      (writing ? "extends files of format " + std::to_string(RunFile::format_version)
+                               : "reads formats " + std::to_string(oldest) + " to " +
+                                     std::to_string(RunFile::format_version)) +
+                      (version < oldest ? "; run the scene again into a new directory)" : ")"));
   return file;
 }
 
@@ -303,7 +319,8 @@ void read_record_attributes(const Io& io, hid_t g, StateRecord& r) {
   read_attr(io, g, "cell_length", s.cell.length, 2);
   read_attr(io, g, "cell_rate", s.cell.rate, 2);
   read_attr(io, g, "stress", &s.stress[0][0], 4);
-
+  for (const auto& [name, field] : kMeasureFields)
+    if (H5Aexists(g, name) > 0) r.measures.*field = read_attr<double>(io, g, name);
 }
 
 }  // namespace

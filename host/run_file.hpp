@@ -4,6 +4,7 @@
 //
 // Single writer: one process appends to a given file at a time. Readers never see a partly
 // written file, because every write goes to a copy that is renamed over the original.
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,12 +33,23 @@ struct StateSummary {
   int distant = 0;  // distant attractive pairs, 0 < h < D0
 };
 
+// What the equilibrium criterion measured when the stage ended (relaxations only; NaN when not
+// measured, and in files of format 2). Forces and moments are the largest over the disks, in
+// absolute units: the static net force and moment (criteria 1-2), the stress error of the static
+// forces (criterion 3), the kinetic energy per grain (criterion 4), and the net dashpot force and
+// moment, which the criteria leave out.
+struct EquilibriumMeasures {
+  double max_force = NAN, max_moment = NAN, stress_error = NAN, kinetic_per_grain = NAN;
+  double max_dashpot_force = NAN, max_dashpot_moment = NAN;
+};
+
 struct StateRecord {
   SystemState state;
   std::string label;          // e.g. "compression P*=0.01"
   int stage = -1;             // index of the stage of the sample's plan that ended here
   bool equilibrated = false;  // the stage reached its goal (for relaxations: all criteria held)
   EquilibriumFlags criteria;  // which held (relaxations only)
+  EquilibriumMeasures measures;
   double wall_seconds = 0;    // wall time spent in the stage
   double stage_time = 0;      // simulated time spent in the stage
   StateSummary summary;
@@ -47,7 +59,10 @@ struct StateRecord {
 // missing, not a cohdem run file, truncated or corrupt, or cannot be written.
 class RunFile {
  public:
-  static constexpr int format_version = 2;
+  // Format 3: contacts/normal_force is the static normal force (format 2 stored the total, with
+  // the normal dashpot) and states carry their EquilibriumMeasures. Format 2 files are read.
+  static constexpr int format_version = 3;
+  static constexpr int oldest_readable_version = 2;
 
   // Creates a new run file holding the scene text and no state. Never overwrites: throws if
   // the path exists.

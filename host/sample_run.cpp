@@ -98,6 +98,8 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
   const EquilibriumCheck& c = res.last_check;
   r.equilibrated = res.equilibrated;
   r.criteria = {c.force, c.moment, c.stress, c.kinetic};
+  r.measures = {c.max_force, c.max_moment, c.stress_error, c.kinetic_per_grain, c.max_dashpot_force,
+                c.max_dashpot_moment};
   r.stage_time = res.simulated_time;
   r.wall_seconds = res.wall_seconds;
   rows = sim.take_timeseries();

@@ -112,7 +112,7 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_
     step();
     ++r.steps;
     if (step_ % check_every == 0) {
-      r.last_check = criterion.check(totals_, stress_, size());
+      r.last_check = check(criterion);
       if (r.last_check.converged()) {
         r.equilibrated = true;
         break;
@@ -124,16 +124,20 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_
         last_report = now;
         const double wall = std::chrono::duration<double>(now - start).count();
         const double eta = wall / double(k + 1) * double(max_steps - k - 1);
-        const EquilibriumCheck c = criterion.check(totals_, stress_, size());
+        const EquilibriumCheck c = check(criterion);
         on_progress({time_, 0.5 * (stress_[0][0] + stress_[1][1]), solid_fraction(),
                      c.kinetic_per_grain, c.max_force, wall, eta});
       }
     }
   }
-  if (!r.equilibrated) r.last_check = criterion.check(totals_, stress_, size());
+  if (!r.equilibrated) r.last_check = check(criterion);
   r.simulated_time = time_ - t_start;
   r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
   return r;
+}
+
+EquilibriumCheck Simulation::check(const EquilibriumCriterion& criterion) const {
+  return criterion.check(totals_, core_.static_balance(), cell_.length[0] * cell_.length[1], size());
 }
 
 SystemState Simulation::snapshot() const {

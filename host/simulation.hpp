@@ -47,6 +47,9 @@ class Simulation {
                     const std::function<void(const Progress&)>& on_progress = nullptr,
                     double progress_seconds = 5.0);
 
+  // The criterion at the current configuration (static forces, kinetic energy of the last step).
+  EquilibriumCheck check(const EquilibriumCriterion& criterion) const;
+
   SystemState snapshot() const;  // copies particles and contacts to the host
   const StepTotals& totals() const { return totals_; }
   const double (&stress() const)[2][2] { return stress_; }

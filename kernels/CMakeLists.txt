@@ -8,6 +8,7 @@ add_library(cohdem_kernels STATIC
   chunk_sums.cpp
   snapshot.cpp
   spatial_order.cpp
+  static_balance.cpp
   dem_core.cpp)
 target_include_directories(cohdem_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(cohdem_kernels PUBLIC Kokkos::kokkos)

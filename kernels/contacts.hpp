@@ -31,8 +31,9 @@ class Contacts {
   ScalarView rolling_dashpot() const { return alpha_r_; }
 
   // Outputs of the last force evaluation.
-  ScalarView normal_force() const { return f_n_; }         // total F_N, compression positive
-  Vec2View pair_force() const { return f_pair_; }          // force on j from i
+  // Static F_N = F_N^e + F_N^a, compression positive: the normal dashpot is motion, not balance.
+  ScalarView normal_force() const { return f_n_; }
+  Vec2View pair_force() const { return f_pair_; }          // total force on j from i, dashpots included
   Vec2View separation() const { return r_pair_; }          // r_j - r_i (zero if not interacting)
   ScalarView torque_on_first() const { return torque_i_; }
   ScalarView torque_on_second() const { return torque_j_; }

@@ -6,6 +6,7 @@
 #include "neighbor_list.hpp"
 #include "pair_forces.hpp"
 #include "snapshot.hpp"
+#include "static_balance.hpp"
 
 namespace cohdem {
 
@@ -49,6 +50,9 @@ class DemCore {
   // One velocity-Verlet step of length dt. `mid` holds the mid-step lengths and strain rates of
   // the cell, `after` its lengths at the end of the step.
   StepTotals step(double dt, const PeriodicCell& mid, const PeriodicCell& after);
+
+  // The balance of the static forces at the last evaluation (static_balance.hpp).
+  StaticBalance static_balance() const { return cohdem::static_balance(particles_, contacts_); }
 
  private:
   StepTotals forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,

@@ -46,7 +46,7 @@ struct PairHistory {
 template <class R, class Mask>
 struct PairResponse {
   R f_t, gamma;            // new history (spring parts; zero out of contact)
-  R f_n;                   // total normal force, compression positive
+  R f_n;                   // static normal force F_N^e + F_N^a (no dashpot), compression positive
   R fx, fy;                // force on j from i
   R torque_i, torque_j;
   Mask contact, sliding, rolling_limit;
@@ -74,7 +74,8 @@ KOKKOS_INLINE_FUNCTION PairResponse<R, Mask> respond(const Law& law, const Perio
   const R h_rate = (b.pvx - a.pvx + ux) * nx + (b.pvy - a.pvy + uy) * ny;
   const R fne = law.elastic(h);
   // A distant pair (h >= 0) has fne = 0 and no dashpot: its normal force is the attraction.
-  const R fn = fne + law.attraction(h) + law.viscous(h, h_rate, old.alpha);
+  const R fn_static = fne + law.attraction(h);
+  const R fn = fn_static + law.viscous(h, h_rate, old.alpha);
   PairResponse<R, Mask> out;
   const R ft_spring = law.tangential(old.f_t, slip * dt, fne, &out.sliding);
   const R g_spring = law.rolling_moment(old.gamma, spin * dt, fne, &out.rolling_limit);
@@ -87,7 +88,7 @@ KOKKOS_INLINE_FUNCTION PairResponse<R, Mask> respond(const Law& law, const Perio
     ft = ft + dm::select(contact & !out.sliding, -(old.alpha_t * slip), R(0.0));
     g_viscous = dm::select(contact & !out.rolling_limit, -(old.alpha_r * spin), R(0.0));
   }
-  out.f_n = fn;
+  out.f_n = fn_static;  // what balance means (SPEC section 5); the dashpot is in fx, fy only
   out.fx = fn * nx + ft * tx;
   out.fy = fn * ny + ft * ty;
   out.torque_i = -a.radius * ft + gm + g_viscous;

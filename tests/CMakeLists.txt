@@ -24,6 +24,7 @@ cohdem_add_test(test_pair_loops SOURCES test_pair_loops.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_conservation SOURCES test_conservation.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_spatial_order SOURCES test_spatial_order.cpp LIBS cohdem_kernels)
+cohdem_add_test(test_static_balance SOURCES test_static_balance.cpp LIBS cohdem_kernels)
 
 # Bitwise determinism across thread counts: the same run with 1 and 2 threads, digests compared.
 add_executable(determinism_probe determinism_probe.cpp)
@@ -41,6 +42,7 @@ if(NOT COHDEM_CUDA)
   cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host)
   # Host-layer tests.
   cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_host)
+  cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_host)
   cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_host)
   cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host)
   cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)

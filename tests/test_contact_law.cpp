@@ -131,7 +131,10 @@ TEST(ContactLaw, AffineRelativeVelocityInCompressedCell) {
   const double h_rate = ux * nx + uy * ny;     // < 0: approaching
   const double slip_rate = ux * -ny + uy * nx;  // along t
   const double alpha = 2.0 * p.zeta * std::sqrt(0.5 * p.k_n);
-  EXPECT_NEAR(c.normal_force[0], p.k_n * 2e-5 - alpha * h_rate, 1e-9);
+  // The stored normal force is the static one; the dashpot acts in the force on the disks.
+  EXPECT_NEAR(c.normal_force[0], p.k_n * 2e-5, 1e-9);
+  const ParticleSnapshot disks = copy_to_host(core.particles());
+  EXPECT_NEAR(disks.fx[1] * nx + disks.fy[1] * ny, p.k_n * 2e-5 - alpha * h_rate, 1e-9);
   EXPECT_GT(-alpha * h_rate, 0.0);
   EXPECT_NEAR(c.tangential_force[0], -p.k_t * slip_rate * dt, 1e-12);
   EXPECT_NE(slip_rate, 0.0);

@@ -41,7 +41,7 @@ timeseries_every = 100
   const std::string file = (dir / "run.h5").string();
   std::filesystem::remove(file);
   RunFile::create(file, scene.text);
-  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, 0.0, 0.0, {}}, first.take_timeseries());
+  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, {}, 0.0, 0.0, {}}, first.take_timeseries());
 
   Simulation resumed(scene, RunFile::read_state(file, 0).state, /*has_forces=*/true);
   resumed.set_cell_control(stress_control_for(scene, scene.program.pressure));
