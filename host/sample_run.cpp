@@ -76,8 +76,8 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
   s.pressure = stage.pressure;
   Simulation sim(scene, s, has_forces);
   sim.set_cell_control(stress_control_for(scene, stage.pressure));
-  sim.set_local_damping(scene.numerics.local_damping);
   const double unit = scene.inertial_time_at(stage.pressure);
+  sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * unit);
   const double t_start = sim.time();
   const RelaxResult res = sim.relax(
       criterion_for(scene, stage.pressure, true), scene.program.max_time * unit, scene.numerics.check_every,

@@ -339,6 +339,7 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
   r.count("check_every", n.check_every, 1);
   if (r.number("local_damping", n.local_damping))
     r.require(n.local_damping >= 0 && n.local_damping < 1, "local_damping", n.local_damping, "[0, 1)");
+  r.non_negative("local_damping_settle_time", n.local_damping_settle_time);
 }
 
 void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
@@ -413,7 +414,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     program.fail("a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
                  "time scale T0 = sqrt(m / P)");
   read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass",
-                                    "cell_damping", "check_every", "local_damping"}),
+                                    "cell_damping", "check_every", "local_damping",
+                                    "local_damping_settle_time"}),
                 s.material, s.grains, s.numerics);
   read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
                    s.equilibrium);

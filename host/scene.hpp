@@ -80,6 +80,9 @@ struct NumericsSpec {
   // [numerics] local_damping in [0, 1): local (non-viscous) damping of the relaxations towards
   // equilibrium, never of the type-2 aggregation; 0 (default): Newton's equations unchanged.
   double local_damping = 0.0;
+  // [numerics] local_damping_settle_time >= 0, units of T0: local damping acts only once no
+  // contact has been made or lost for this long (host/damping_gate.hpp); 0: from the start.
+  double local_damping_settle_time = 0.0;
 };
 
 struct EquilibriumSpec {  // tolerance factors of SPEC section 5, all > 0

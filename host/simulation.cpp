@@ -112,6 +112,7 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_
     step();
     ++r.steps;
     if (step_ % check_every == 0) {
+      core_.set_local_damping(gate_.update(time_, totals_.touching, totals_.interacting));
       r.last_check = check(criterion);
       if (r.last_check.converged()) {
         r.equilibrated = true;

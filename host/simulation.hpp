@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cell_control.hpp"
+#include "damping_gate.hpp"
 #include "equilibrium.hpp"
 #include "kernels/dem_core.hpp"
 #include "run_file.hpp"
@@ -34,8 +35,13 @@ class Simulation {
   Simulation(const Scene& scene, const SystemState& state, bool has_forces);
 
   void set_cell_control(const CellControlSettings& settings);
-  // Local damping of the grains' motion (kernels/integrator.hpp), for relaxations only.
-  void set_local_damping(double lambda) { core_.set_local_damping(lambda); }
+  // Local damping of the grains' motion (kernels/integrator.hpp), for relaxations only. With
+  // `settle_time` > 0 it acts only once the contact counts have not changed for that long
+  // (damping_gate.hpp), checked at each equilibrium check of relax().
+  void set_local_damping(double lambda, double settle_time = 0.0) {
+    gate_ = DampingGate(lambda, settle_time);
+    core_.set_local_damping(gate_.initial());
+  }
   const CellControl& cell_control() const { return control_; }
 
   // Advances one time step.
@@ -69,6 +75,7 @@ class Simulation {
   void record_row();
 
   DemCore core_;
+  DampingGate gate_;
   CellControl control_;
   CellState cell_;
   StepTotals totals_;

@@ -24,6 +24,13 @@ import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
+def merge(base, change):
+    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
+    for section, values in change.items():
+        out.setdefault(section, {}).update(values)
+    return out
+
+
 # Sample families: the default scene's material and protocol with these changes.
 FAMILIES = {
     "type1": {"sample": {"type": "type1"}, "material": {"mu_R": 0.0}},
@@ -47,14 +54,16 @@ SETTINGS = {
     "tolerance_0.1": {"equilibrium": {"force": 1e-6, "moment": 1e-6, "stress": 1e-6, "kinetic": 5e-9}},
     "check_10": {"numerics": {"check_every": 10}},
     "mc_1000": {"sample": {"mc_sweeps": 1000}},
+    # Local damping only once the contact network has held for the settle time (in T0), no dashpots.
+    "gated_1": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 1.0}}),
+    "gated_5": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0}}),
+    "gated_5_dashpots": {"numerics": {"local_damping_settle_time": 5.0}},
+    # Every choice at its limit at once: no aid, half the time step, tolerances ten times tighter,
+    # a check every 10 steps.
+    "reference": merge(AIDS_OFF, {"numerics": {"dt_fraction": 0.05, "check_every": 10},
+                                  "equilibrium": {"force": 1e-6, "moment": 1e-6, "stress": 1e-6,
+                                                  "kinetic": 5e-9}}),
 }
-
-
-def merge(base, change):
-    out = {k: dict(v) if isinstance(v, dict) else v for k, v in base.items()}
-    for section, values in change.items():
-        out.setdefault(section, {}).update(values)
-    return out
 
 
 def toml_value(v):

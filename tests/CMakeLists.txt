@@ -43,6 +43,7 @@ if(NOT COHDEM_CUDA)
   # Host-layer tests.
   cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_host)
   cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_host)
+  cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_host)
   cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_host)
   cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host)
   cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)

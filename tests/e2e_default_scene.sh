@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # End-to-end: the default scene, shortened (N = 150, P* from 0.01 to 0.0316 and back), through
-# `cohdem run` and `cohdem info`; a finished run is not redone; a run killed with SIGKILL resumes
-# and ends with the same states as the uninterrupted one; a bad scene stops with exit status 2
-# and writes nothing.
+# `cohdem run` and `cohdem info`, audited by scripts/audit_run.py; a finished run is not redone;
+# a run killed with SIGKILL resumes and ends with the same states as the uninterrupted one; a bad
+# scene stops with exit status 2 and writes nothing.
 # usage: e2e_default_scene.sh COHDEM SOURCE_DIR
 set -euo pipefail
 cohdem=$1
@@ -31,7 +31,10 @@ grep -q "$file: complete, 6 states" run.log || { echo "FAIL: not complete"; exit
 grep -q '^\[run\] sample 1/1 type2_s1 | state ' progress.log || { echo "FAIL: no progress lines"; exit 1; }
 "$cohdem" info $file > info.log
 cat info.log
-grep -Eq '^ +3 compression P\*=0.01 .* yes +1 1 1 1$' info.log || { echo "FAIL: info does not list the state at P*=0.01"; exit 1; }
+grep -Eq '^ +3 compression P\*=0.01 .* yes +1 1 1 1 +[0-9.e+-]+ +[0-9.e+-]+$' info.log ||
+  { echo "FAIL: info does not list the state at P*=0.01 with its dashpot share"; exit 1; }
+# Every stored force, balance and stress recomputed from the raw arrays by independent code.
+"$py" "$src/scripts/audit_run.py" $file || { echo "FAIL: the audit of the run file"; exit 1; }
 grep -q '^type2,5,decompression,0.01,1,1,' out/default/campaign.csv || { cat out/default/campaign.csv; echo "FAIL: campaign summary"; exit 1; }
 # [analysis] at_end: the analysis stored in the run file and the plots beside it.
 for png in phi_vs_pressure coordination force_distribution scattering_function moduli; do
