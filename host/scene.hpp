@@ -74,15 +74,16 @@ struct NumericsSpec {
   double dt_fraction = 0.05;     // [numerics] dt_fraction: dt / sqrt(m_min / K_N), in (0, stability]
   double skin = 0.1;             // [numerics] skin: Verlet skin in units of a, > 0
   double inertia_number = 0.05;  // [numerics] I_a = eps_dot_max T0, > 0
-  double cell_mass = 1.0;        // [numerics] cell_mass: in units of the total grain mass, > 0
+  double cell_mass = 1.0;        // [numerics] cell_mass: in units of (F1 / a) T0^2, > 0
   double cell_damping = 0.0;     // [numerics] cell_damping: >= 0, in units of 1/T0
   int check_every = 100;         // [numerics] check_every: steps between equilibrium checks >= 1
   // [numerics] local_damping in [0, 1): local (non-viscous) damping of the relaxations towards
-  // equilibrium, never of the type-2 aggregation; 0 (default): Newton's equations unchanged.
-  double local_damping = 0.0;
+  // equilibrium, never of the type-2 aggregation; 0: Newton's equations unchanged throughout.
+  double local_damping = 0.3;
   // [numerics] local_damping_settle_time >= 0, units of T0: local damping acts only once no
   // contact has been made or lost for this long (host/damping_gate.hpp); 0: from the start.
-  double local_damping_settle_time = 0.0;
+  // The defaults reach the states of Newton's equations (docs/ACCURACY.md).
+  double local_damping_settle_time = 5.0;
 };
 
 struct EquilibriumSpec {  // tolerance factors of SPEC section 5, all > 0

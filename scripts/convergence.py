@@ -58,6 +58,24 @@ SETTINGS = {
     "gated_1": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 1.0}}),
     "gated_5": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0}}),
     "gated_5_dashpots": {"numerics": {"local_damping_settle_time": 5.0}},
+    # The candidate default (gated_5) with one choice moved towards its limit.
+    "gated_5_dt_0.05": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
+                                                     "dt_fraction": 0.05}}),
+    "gated_5_dt_0.025": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
+                                                      "dt_fraction": 0.025}}),
+    "gated_5_tolerance_0.1": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0},
+                                              "equilibrium": {"force": 1e-6, "moment": 1e-6, "stress": 1e-6,
+                                                              "kinetic": 5e-9}}),
+    "gated_5_check_10": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
+                                                      "check_every": 10}}),
+    "gated_5_cell_mass_0.1": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
+                                                           "cell_mass": 0.1}}),
+    # A light cell may ring instead of settling: a budget of 1000 T0 reports that soon.
+    "gated_5_cell_mass_0.01": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
+                                                            "cell_mass": 0.01}, "program": {"max_time": 1000.0}}),
+    "gated_5_mc_1000": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0},
+                                        "sample": {"mc_sweeps": 1000}}),
+    "gated_20": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 20.0}}),
     # Every choice at its limit at once: no aid, half the time step, tolerances ten times tighter,
     # a check every 10 steps.
     "reference": merge(AIDS_OFF, {"numerics": {"dt_fraction": 0.05, "check_every": 10},
@@ -168,7 +186,8 @@ def read_run(path):
         program = [state_measures(s, f0, a, unit) for s in states
                    if s.attrs["label"].startswith(("compression", "decompression"))]
         wall = float(sum(s.attrs["wall_seconds"] for s in states))
-    return {"program": program, "wall": wall}
+    seed = int(path.rsplit("_s", 1)[1].split(".")[0])
+    return {"program": program, "wall": wall, "seed": seed}
 
 
 def collect(out):
@@ -202,7 +221,8 @@ def command_report(args):
             v = np.array([f[k] for f in first])
             row[k] = float(v.mean())
             row[k + "_std"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
-        row["curves"] = [[(p["P"], p["phi"]) for p in s["program"]] for s in samples]
+        row["per_seed"] = {str(s["seed"]): {k: s["program"][0][k] for k in keys} for s in samples}
+        row["curves"] = {str(s["seed"]): [(p["P"], p["phi"]) for p in s["program"]] for s in samples}
         rows.append(row)
     print(f"{'study':<10} {'family':<13} {'setting':<17} {'n':>2} {'eq':>3} {'Phi':>15} {'z':>13} "
           f"{'z+':>6} {'z-':>6} {'z0':>6} {'x0':>6} {'T_first':>8} {'wall_s':>8}")
