@@ -15,6 +15,8 @@ add_library(cohdem_host STATIC
   state_analysis.cpp
   density_field.cpp
   consolidation_fit.cpp
+  consolidation_joint_fit.cpp
+  consolidation_profile.cpp
   run_file_analysis.cpp
   run_analysis.cpp
   stiffness_matrix.cpp

@@ -24,7 +24,8 @@ AnalysisSettings analysis_settings(const Scene& scene, double pressure) {
   return s;
 }
 
-RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides) {
+RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides,
+                        const BootstrapOptions& bootstrap) {
   Scene scene = parse_scene(RunFile::scene_text(path), path + " (stored scene)");
   AnalysisSpec& spec = scene.analysis;
   spec.mesh_per_a = overrides.mesh_per_a.value_or(spec.mesh_per_a);
@@ -33,7 +34,8 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
   RunAnalysis out;
   out.pressure_name = scene.pressure_name();
   const int n = RunFile::state_count(path);
-  std::vector<double> pressures, phis;
+  std::vector<double>& pressures = out.compression.pressure;
+  std::vector<double>& phis = out.compression.phi;
   StateRecord previous;
   bool has_previous = false;
   for (int k = 0; k < n; ++k) {
@@ -53,7 +55,7 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
     previous = std::move(r);
     has_previous = true;
   }
-  out.fit = fit_consolidation(pressures, phis);
+  out.fit = fit_consolidation(pressures, phis, bootstrap);
   if (write) write_run_analysis(path, out.states, out.fit.points > 0 ? &out.fit : nullptr, out.pressure_name);
   return out;
 }

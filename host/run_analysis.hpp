@@ -14,7 +14,8 @@ namespace cohdem {
 struct RunAnalysis {
   std::vector<std::pair<int, StateAnalysis>> states;  // (state index, its analysis)
   std::vector<std::string> labels;                     // of those states
-  ConsolidationFit fit;                                // not converged when too few states
+  CompressionCurve compression;                        // the states the fit is made from
+  ConsolidationFit fit;                                // empty (points = 0) when too few states
   std::string pressure_name;
 };
 
@@ -28,8 +29,9 @@ struct AnalysisOverrides {
 };
 
 // Analyses under the run's stored scene (its [analysis] settings, with `overrides`). `write`:
-// store the results in the file (crash-safe).
-RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides = {});
+// store the results in the file (crash-safe). `bootstrap`: the fit's errors.
+RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides = {},
+                        const BootstrapOptions& bootstrap = {});
 
 // Runs scripts/plot_run.py (matplotlib) on run files; returns its exit status.
 int plot_runs(const std::vector<std::string>& run_files, const std::string& directory);

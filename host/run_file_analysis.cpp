@@ -44,11 +44,12 @@ void write_fit(const Io& io, hid_t file, const ConsolidationFit& f) {
   const std::pair<const char*, double> scalars[] = {
       {"lambda", f.lambda}, {"lambda_error", f.lambda_error}, {"phi_M", f.phi_m}, {"phi_M_error", f.phi_m_error},
       {"alpha", f.alpha}, {"alpha_error", f.alpha_error}, {"P0", f.p0}, {"phi0", f.phi0}, {"P1", f.p1},
-      {"rms", f.rms}};
+      {"rms", f.rms}, {"P0_error", f.p0_error}, {"phi0_error", f.phi0_error}, {"regime_I_slope", f.regime_i_slope}};
   for (const auto& [name, value] : scalars) write_attr(io, g, name, &value);
   const int converged = f.converged;
   write_attr(io, g, "points", &f.points);
   write_attr(io, g, "converged", &converged);
+  write_attr(io, g, "bootstrap_replicates", &f.replicates);
 }
 
 }  // namespace

@@ -1,14 +1,22 @@
 // Measurements on states (SPEC section 7): the scattering function against Parseval, Bragg
 // peaks and the disk form factor; the mesh solid fraction; coordination, rattlers, x22 and
-// contact changes on hand-built states; pores; the consolidation-curve fit on synthetic data.
+// contact changes on hand-built states; pores; the consolidation-curve fit on synthetic data, its
+// errors and its storage.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <random>
 
+#include "host/analysis_file.hpp"
 #include "host/consolidation_fit.hpp"
+#include "host/consolidation_profile.hpp"
 #include "host/density_field.hpp"
 #include "host/random_sample.hpp"
+#include "host/run_file.hpp"
+#include "host/run_file_hdf5.hpp"
 #include "host/state_analysis.hpp"
 #include "kernels/contact_law.hpp"
 #include "state_builder.hpp"
@@ -201,28 +209,202 @@ TEST(Structure, ForceHistogramIsANormalizedDensity) {
   EXPECT_DOUBLE_EQ(h.edges.back(), 1.5);
 }
 
-TEST(ConsolidationFit, RecoversKnownParametersFromNoisyData) {
-  const double lambda = 0.1, phi_m = 0.8, alpha = 0.6, p0 = 0.05, phi0 = 0.55;
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> noise(0.0, 1e-4);
-  std::vector<double> x, phi;
-  for (int k = -8; k <= 30; ++k) {
-    const double p = p0 * std::pow(10.0, k / 8.0);
-    // Regime I below P0: a much flatter line that joins the curve at P0.
-    const double inv = p < p0 ? 1 / phi0 - 0.2 * lambda * std::log(p / p0)
-                              : consolidation_curve(p, lambda, phi_m, alpha, p0, phi0);
-    x.push_back(p);
-    phi.push_back(1 / (inv + noise(rng)));
+// The consolidation-curve fit on synthetic compression branches: the default scene's states
+// (P* = 0.01 10^(k/8) up to 13.3), Phi from the formula above P0 and from a gentler straight line
+// in ln P* below it, plus normal noise in Phi.
+struct KnownCurve {
+  double lambda = 0.18, phi_m = 0.80, alpha = 0.6, p0 = 0.0205, phi0 = 0.47, slope = 0.06;
+
+  double inverse_phi(double x) const {
+    return x >= p0 ? consolidation_curve(x, lambda, phi_m, alpha, p0, phi0)
+                   : consolidation_curve(p0, lambda, phi_m, alpha, p0, phi0) - slope * std::log(x / p0);
   }
-  const ConsolidationFit f = fit_consolidation(x, phi);
+};
+
+CompressionCurve noisy_curve(const KnownCurve& known, double sigma, std::mt19937_64& rng, int states = 26) {
+  std::normal_distribution<double> noise(0.0, sigma);
+  CompressionCurve c;
+  for (int k = 0; k < states; ++k) {
+    c.pressure.push_back(0.01 * std::pow(10.0, k / 8.0));
+    c.phi.push_back(1 / known.inverse_phi(c.pressure.back()) + noise(rng));
+  }
+  return c;
+}
+
+TEST(ConsolidationFit, TwoRegimeCurveIsTheFormulaFromP0AndALineBelow) {
+  const KnownCurve k;
+  for (double x : {0.0205, 0.03, 0.5, 13.0})
+    EXPECT_NEAR(consolidation::two_regime_curve(x, k.p0, k.lambda, k.phi_m, k.alpha, k.phi0, k.slope),
+                consolidation_curve(x, k.lambda, k.phi_m, k.alpha, k.p0, k.phi0), 1e-12);
+  const double at_p0 = consolidation_curve(k.p0, k.lambda, k.phi_m, k.alpha, k.p0, k.phi0);
+  EXPECT_NEAR(consolidation::two_regime_curve(k.p0 * (1 - 1e-9), k.p0, k.lambda, k.phi_m, k.alpha, k.phi0, k.slope),
+              at_p0, 1e-9);
+  EXPECT_NEAR(consolidation::two_regime_curve(k.p0 / 2, k.p0, k.lambda, k.phi_m, k.alpha, k.phi0, k.slope),
+              at_p0 + k.slope * std::log(2.0), 1e-12);
+}
+
+TEST(ConsolidationFit, RecoversKnownParametersWithinItsErrors) {
+  const KnownCurve k;
+  std::mt19937_64 rng(11);
+  const CompressionCurve c = noisy_curve(k, 5e-4, rng);
+  const ConsolidationFit f = fit_consolidation(c.pressure, c.phi, {100});
   ASSERT_TRUE(f.converged);
-  EXPECT_NEAR(f.p0, p0, 1e-12);
-  EXPECT_EQ(f.points, 31);
-  EXPECT_NEAR(f.lambda, lambda, std::max(5 * f.lambda_error, 0.002));
-  EXPECT_NEAR(f.phi_m, phi_m, std::max(5 * f.phi_m_error, 0.002));
-  EXPECT_NEAR(f.alpha, alpha, std::max(5 * f.alpha_error, 0.02));
-  EXPECT_LT(f.rms, 3e-4);
-  EXPECT_LT(f.lambda_error, 0.01);
+  EXPECT_EQ(f.replicates, 100);
+  // Three stated errors: a miss has odds of about 1 in 400 per parameter for honest errors.
+  EXPECT_NEAR(f.lambda, k.lambda, 3 * f.lambda_error);
+  EXPECT_NEAR(f.phi_m, k.phi_m, 3 * f.phi_m_error);
+  EXPECT_NEAR(f.alpha, k.alpha, 3 * f.alpha_error);
+  EXPECT_NEAR(f.p0, k.p0, 3 * f.p0_error);
+  EXPECT_NEAR(f.phi0, k.phi0, 3 * f.phi0_error);
+  // Informative, not merely wide: noise 5e-4 in Phi pins lambda to a few 1e-3.
+  EXPECT_LT(f.lambda_error, 0.005);
+  EXPECT_LT(f.p0_error, 0.3 * k.p0);
+  EXPECT_NEAR(f.regime_i_slope, k.slope, 0.03);
+  EXPECT_EQ(f.points, 26 - 3);  // P0 between the third state and the fourth
+  EXPECT_NEAR(f.p1, k.p0 * std::exp((1 / k.phi0 - 1 / k.phi_m) / k.lambda), 0.3 * f.p1);
+  EXPECT_LT(f.rms, 3e-3);  // 5e-4 in Phi is 2e-3 in 1/Phi at Phi = 0.5
+}
+
+// The flip case: a regime-I slope two thirds of lambda, P0 between two states. The former rule
+// (the first window of three steps whose slope reached 70% of the steepest) put P0 on different
+// states for different noise draws: on this curve, with 40 draws of 1e-3, at 0.0133, 0.0178 and
+// 0.0237, 11 of 20 pairs of draws apart and 15 of 20 with lambdas further apart than twice their
+// combined stated errors.
+TEST(ConsolidationFit, NearIdenticalCurvesGiveTheSameFit) {
+  KnownCurve k;
+  k.slope = 0.12;
+  int beyond = 0, comparisons = 0;
+  for (double sigma : {1e-4, 1e-3}) {
+    std::mt19937_64 rng(sigma < 5e-4 ? 3 : 4);
+    for (int pair = 0; pair < 4; ++pair) {
+      const CompressionCurve a = noisy_curve(k, sigma, rng), b = noisy_curve(k, sigma, rng);
+      const ConsolidationFit fa = fit_consolidation(a.pressure, a.phi, {50}), fb = fit_consolidation(b.pressure, b.phi, {50});
+      ASSERT_GT(fa.points, 0);
+      ASSERT_GT(fb.points, 0);
+      beyond += std::abs(fa.lambda - fb.lambda) > 2 * std::hypot(fa.lambda_error, fb.lambda_error);
+      beyond += std::abs(fa.p0 - fb.p0) > 2 * std::hypot(fa.p0_error, fb.p0_error);
+      comparisons += 2;
+      // Nearly the same fit. At 1e-3 the fits scatter by 0.0018 in lambda and 0.11 in ln P0 (40
+      // draws), so a pair differs by 0.0025 and 0.15 (one standard deviation): 5% of lambda and
+      // two state steps (0.58 in ln P*) are over three of those. The former rule's flip in the
+      // default scene was four steps, from 0.024 to 0.075, and lambda doubled.
+      EXPECT_LT(std::abs(fa.lambda - fb.lambda), 0.05 * k.lambda) << "sigma " << sigma << ", pair " << pair;
+      EXPECT_LT(std::abs(std::log(fa.p0 / fb.p0)), 2 * std::log(10.0) / 8) << "sigma " << sigma << ", pair " << pair;
+    }
+  }
+  // Honest errors put 4.6% of the differences beyond two combined errors: of 16, 3 or more
+  // with odds of 1 in 30.
+  EXPECT_LE(beyond, 2) << "of " << comparisons;
+}
+
+// 20 campaigns of 5 samples, each with its own Phi0 and regime-I slope and noise 1e-3 in Phi.
+// With five samples the bootstrap error is itself a five-sample estimate, so the truth lies
+// within two of them about as often as |t| < 2 for Student's t with 4 degrees of freedom: 88%.
+// At 88%, 13 or fewer of 20 has odds of 1 in 100.
+TEST(ConsolidationFit, JointFitErrorsCoverTheTruth) {
+  const KnownCurve k;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  constexpr int kCampaigns = 20;
+  int covered[4] = {0, 0, 0, 0};
+  double squared_miss[4] = {0, 0, 0, 0}, stated[4] = {0, 0, 0, 0};
+  for (int c = 0; c < kCampaigns; ++c) {
+    std::vector<CompressionCurve> samples;
+    for (int s = 0; s < 5; ++s) {
+      KnownCurve sample = k;
+      sample.phi0 += 0.005 * gauss(rng);
+      sample.slope *= 1 + 0.3 * gauss(rng);
+      samples.push_back(noisy_curve(sample, 1e-3, rng));
+    }
+    const JointConsolidationFit f = fit_consolidation_jointly(samples, {50});
+    ASSERT_EQ(f.runs, 5);
+    ASSERT_EQ(f.replicates, 50);
+    const double miss[4] = {f.lambda - k.lambda, f.phi_m - k.phi_m, f.alpha - k.alpha, f.p0 - k.p0};
+    const double error[4] = {f.lambda_error, f.phi_m_error, f.alpha_error, f.p0_error};
+    for (int q = 0; q < 4; ++q) {
+      covered[q] += std::abs(miss[q]) <= 2 * error[q];
+      squared_miss[q] += miss[q] * miss[q] / kCampaigns;
+      stated[q] += error[q] / kCampaigns;
+    }
+  }
+  const char* names[4] = {"lambda", "Phi_M", "alpha", "P0"};
+  for (int q = 0; q < 4; ++q) {
+    EXPECT_GE(covered[q], 14) << names[q];
+    // Neither too small nor needlessly wide: the rms miss against the mean stated error.
+    const double ratio = std::sqrt(squared_miss[q]) / stated[q];
+    EXPECT_GT(ratio, 0.5) << names[q];
+    EXPECT_LT(ratio, 2.0) << names[q];
+  }
+}
+
+TEST(ConsolidationFit, TooFewStatesGiveAnEmptyFit) {
+  const KnownCurve k;
+  std::mt19937_64 rng(5);
+  const CompressionCurve short_curve = noisy_curve(k, 1e-3, rng, kConsolidationMinimumPoints - 1);
+  const ConsolidationFit f = fit_consolidation(short_curve.pressure, short_curve.phi);
+  EXPECT_EQ(f.points, 0);
+  EXPECT_FALSE(f.converged);
+  EXPECT_TRUE(std::isnan(f.lambda));
+  EXPECT_EQ(fit_consolidation({}, {}).points, 0);
+  EXPECT_EQ(fit_consolidation({0.1}, {0.5}).points, 0);
+  EXPECT_EQ(fit_consolidation_jointly({}).runs, 0);
+  EXPECT_EQ(fit_consolidation_jointly({short_curve, short_curve}).runs, 0);
+  // The short curve left out; one curve left: a fit without errors.
+  const JointConsolidationFit one = fit_consolidation_jointly({short_curve, noisy_curve(k, 1e-3, rng)}, {20});
+  EXPECT_EQ(one.runs, 1);
+  EXPECT_EQ(one.replicates, 0);
+  EXPECT_NEAR(one.lambda, k.lambda, 0.02);
+  EXPECT_TRUE(std::isnan(one.lambda_error));
+  // Just enough states: all of them at P0 and above.
+  const CompressionCurve just = noisy_curve(k, 1e-4, rng, 30);
+  const std::vector<double> x(just.pressure.end() - kConsolidationMinimumPoints, just.pressure.end());
+  const std::vector<double> phi(just.phi.end() - kConsolidationMinimumPoints, just.phi.end());
+  const ConsolidationFit least = fit_consolidation(x, phi, {20});
+  EXPECT_EQ(least.points, kConsolidationMinimumPoints);
+  EXPECT_DOUBLE_EQ(least.p0, x.front());
+}
+
+TEST(ConsolidationFit, BootstrapIsDeterministic) {
+  const KnownCurve k;
+  std::mt19937_64 rng(9);
+  const CompressionCurve c = noisy_curve(k, 1e-3, rng);
+  const ConsolidationFit a = fit_consolidation(c.pressure, c.phi, {30}), b = fit_consolidation(c.pressure, c.phi, {30});
+  EXPECT_EQ(a.lambda_error, b.lambda_error);
+  EXPECT_EQ(a.p0_error, b.p0_error);
+  const ConsolidationFit other_seed = fit_consolidation(c.pressure, c.phi, {30, 15});
+  EXPECT_EQ(other_seed.lambda, a.lambda);
+  EXPECT_NE(other_seed.lambda_error, a.lambda_error);
+  const ConsolidationFit none = fit_consolidation(c.pressure, c.phi, {0});
+  EXPECT_EQ(none.lambda, a.lambda);
+  EXPECT_EQ(none.replicates, 0);
+  EXPECT_TRUE(std::isnan(none.lambda_error));
+}
+
+TEST(ConsolidationFit, StoredInTheRunFile) {
+  const KnownCurve k;
+  std::mt19937_64 rng(13);
+  const CompressionCurve c = noisy_curve(k, 1e-3, rng);
+  const ConsolidationFit f = fit_consolidation(c.pressure, c.phi, {20});
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("cohdem_fit_" + std::to_string(::getpid()) + ".h5");
+  std::filesystem::remove(path);
+  RunFile::create(path.string(), "");
+  write_run_analysis(path.string(), {}, &f, "P*");
+  {
+    using namespace run_file_detail;
+    const Io io{path.string()};
+    const Handle file = open_run(io, H5F_ACC_RDONLY);
+    const Handle g = open_group(io, file, "analysis");
+    EXPECT_EQ(read_attr<double>(io, g, "lambda"), f.lambda);
+    EXPECT_EQ(read_attr<double>(io, g, "lambda_error"), f.lambda_error);
+    EXPECT_EQ(read_attr<double>(io, g, "P0"), f.p0);
+    EXPECT_EQ(read_attr<double>(io, g, "P0_error"), f.p0_error);
+    EXPECT_EQ(read_attr<double>(io, g, "phi0_error"), f.phi0_error);
+    EXPECT_EQ(read_attr<double>(io, g, "regime_I_slope"), f.regime_i_slope);
+    EXPECT_EQ(read_attr<int>(io, g, "bootstrap_replicates"), 20);
+    EXPECT_EQ(read_attr<int>(io, g, "points"), f.points);
+  }
+  std::filesystem::remove(path);
 }
 
 }  // namespace
