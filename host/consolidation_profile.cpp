@@ -11,7 +11,7 @@ namespace cohdem::consolidation {
 
 namespace {
 
-constexpr int kMaxIterations = 200;
+constexpr int kMaxIterations = 1000;
 // Regime I's slope is at most this fraction of lambda (the former rule's threshold). A line as
 // steep as regime II would fit regime II's straight part as well as the formula does, and P0
 // would drift up that straight part with nothing in the data to hold it.
