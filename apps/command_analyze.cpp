@@ -1,6 +1,7 @@
 // `cohdem analyze RUN.h5 ...`: the measurements of SPEC section 7 on every equilibrium state,
 // stored back into each run file, a table per run, the consolidation-curve fit per run and, for
-// several runs, its mean and sample-to-sample scatter. `cohdem plot`: the plots.
+// several runs, their joint fit beside the mean and sample-to-sample scatter of the runs' own.
+// `cohdem plot`: the plots.
 #include <fmt/core.h>
 
 #include <cmath>
@@ -12,6 +13,18 @@
 
 namespace cohdem::app {
 namespace {
+
+// "value +- error", or the value alone when there is no error (no bootstrap replicates).
+std::string with_error(double value, double error, const char* format, const char* error_format = nullptr) {
+  const std::string v = fmt::format(fmt::runtime(format), value);
+  if (std::isnan(error)) return v;
+  return v + " +- " + fmt::format(fmt::runtime(error_format ? error_format : format), error);
+}
+
+std::string errors_from(int replicates, const char* what) {
+  return replicates > 0 ? fmt::format("errors from {} bootstrap replicates{}", replicates, what)
+                        : std::string("no errors (no bootstrap replicates)");
+}
 
 void print_run(const std::string& path, const RunAnalysis& a) {
   fmt::print("{}: {} equilibrium states\n", path, a.states.size());
@@ -32,14 +45,30 @@ void print_run(const std::string& path, const RunAnalysis& a) {
                std::isnan(f.xi) ? std::string("-") : fmt::format("{:.3g}+-{:.2g}", f.xi, f.xi_error), s.density.pores.xi_prime);
   }
   const ConsolidationFit& c = a.fit;
+  const std::string p = a.pressure_name.substr(0, 1);
   if (c.points == 0) {
     fmt::print("consolidation fit: too few compression states (it needs at least {})\n", kConsolidationMinimumPoints);
   } else {
-    fmt::print("consolidation fit ({} states from {}0 = {:.4g}, Phi0 = {:.4f}{}): lambda = {:.5f} +- {:.5f}, "
-               "Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, {}1 = {:.4g}, rms(1/Phi) = {:.2g}\n",
-               c.points, a.pressure_name.substr(0, 1), c.p0, c.phi0, c.converged ? "" : ", NOT converged", c.lambda,
-               c.lambda_error, c.phi_m, c.phi_m_error, c.alpha, c.alpha_error, a.pressure_name.substr(0, 1), c.p1, c.rms);
+    fmt::print("consolidation fit ({} states from {}0 = {}, Phi0 = {}{}): lambda = {}, Phi_M = {}, alpha = {}, "
+               "{}1 = {:.4g}, slope below {}0 = {:.4f}, rms(1/Phi) = {:.2g}; {}\n",
+               c.points, p, with_error(c.p0, c.p0_error, "{:.4g}", "{:.2g}"), with_error(c.phi0, c.phi0_error, "{:.4f}"),
+               c.converged ? "" : ", NOT converged", with_error(c.lambda, c.lambda_error, "{:.5f}"),
+               with_error(c.phi_m, c.phi_m_error, "{:.5f}"), with_error(c.alpha, c.alpha_error, "{:.4f}"), p, c.p1, p,
+               c.regime_i_slope, c.rms, errors_from(c.replicates, ""));
   }
+}
+
+void print_joint_fit(const std::vector<RunAnalysis>& runs, int replicates) {
+  std::vector<CompressionCurve> curves;
+  for (const RunAnalysis& r : runs) curves.push_back(r.compression);
+  const JointConsolidationFit j = fit_consolidation_jointly(curves, {replicates});
+  if (j.runs < 2) return;
+  const std::string p = runs.front().pressure_name.substr(0, 1);
+  fmt::print("  joint fit of {} runs ({}0 shared, each run its own Phi0{}): lambda = {}, Phi_M = {}, alpha = {}, "
+             "{}0 = {}, rms(1/Phi) = {:.2g}; {}\n",
+             j.runs, p, j.converged ? "" : ", NOT converged", with_error(j.lambda, j.lambda_error, "{:.5f}"),
+             with_error(j.phi_m, j.phi_m_error, "{:.5f}"), with_error(j.alpha, j.alpha_error, "{:.4f}"), p,
+             with_error(j.p0, j.p0_error, "{:.4g}", "{:.2g}"), j.rms, errors_from(j.replicates, " of the runs"));
 }
 
 // One fitted parameter of every fitted run.
@@ -56,7 +85,7 @@ int analyze_command(const AnalyzeOptionsCli& o) {
   try {
     std::vector<RunAnalysis> runs;
     for (const std::string& file : o.files) {
-      runs.push_back(analyze_run(file, o.write, {o.mesh_per_a, o.supersampling, o.bins}));
+      runs.push_back(analyze_run(file, o.write, {o.mesh_per_a, o.supersampling, o.bins}, {o.bootstrap}));
       print_run(file, runs.back());
     }
     const std::size_t fits = fitted(runs, &ConsolidationFit::lambda).size();
@@ -64,9 +93,13 @@ int analyze_command(const AnalyzeOptionsCli& o) {
       const auto [l, dl] = mean_and_deviation(fitted(runs, &ConsolidationFit::lambda));
       const auto [m, dm] = mean_and_deviation(fitted(runs, &ConsolidationFit::phi_m));
       const auto [al, dal] = mean_and_deviation(fitted(runs, &ConsolidationFit::alpha));
-      fmt::print("campaign of {} fitted runs: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, "
-                 "alpha = {:.4f} +- {:.4f} (mean +- sample-to-sample standard deviation)\n",
-                 fits, l, dl, m, dm, al, dal);
+      const auto [p0, dp0] = mean_and_deviation(fitted(runs, &ConsolidationFit::p0));
+      const std::string p = runs.front().pressure_name.substr(0, 1);
+      fmt::print("campaign of {} fitted runs:\n", fits);
+      print_joint_fit(runs, o.bootstrap);
+      fmt::print("  the runs' own fits: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, "
+                 "{}0 = {:.4g} +- {:.2g} (mean +- sample-to-sample standard deviation)\n",
+                 l, dl, m, dm, al, dal, p, p0, dp0);
     } else if (runs.size() > 1) {
       fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
     }

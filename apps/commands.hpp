@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "host/consolidation_fit.hpp"
+
 namespace cohdem::app {
 
 struct RunOptions {
@@ -44,6 +46,7 @@ struct AnalyzeOptionsCli {
   std::optional<double> mesh_per_a;
   std::optional<int> supersampling, bins;
   bool write = true;
+  int bootstrap = BootstrapOptions{}.replicates;  // replicates behind the consolidation fits' errors
 };
 int analyze_command(const AnalyzeOptionsCli& options);
 // Runs scripts/plot_run.py; its exit status (2 for bad input).

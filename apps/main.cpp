@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
 
   AnalyzeOptionsCli analyze;
   auto* analyze_cmd = app.add_subcommand("analyze", "measurements of SPEC section 7 on the equilibrium states of run files");
-  analyze_cmd->add_option("files", analyze.files, "run files (HDF5); several: the fit's sample-to-sample scatter too")
+  analyze_cmd->add_option("files", analyze.files, "run files (HDF5); several: also their joint fit and the sample-to-sample scatter")
       ->required();
   analyze_cmd->add_option("--mesh-per-a", analyze.mesh_per_a,
                           "indicator mesh cells per diameter a (default: the run's [analysis] mesh_per_a)")
@@ -85,6 +85,10 @@ int main(int argc, char** argv) {
   analyze_cmd->add_option("--bins", analyze.bins,
                           "bins of the force distributions (default: the run's [analysis] histogram_bins)")
       ->check(CLI::Range(1, 100000));
+  analyze_cmd->add_option("--bootstrap", analyze.bootstrap,
+                          "bootstrap replicates behind the consolidation fits' errors (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
   analyze_cmd->add_flag("!--no-write", analyze.write, "print only, leave the files untouched");
   analyze_cmd->callback([&] { status = analyze_command(analyze); });
 
