@@ -46,6 +46,7 @@ ConsolidationFit fit_consolidation(const std::vector<double>& x, const std::vect
   if (grid.empty()) return {};
   const std::vector<consolidation::ProfilePoint> profile = consolidation::fit_profile(curves, grid);
   const consolidation::Average a = consolidation::average_over_p0(curves, profile);
+  if (!std::isfinite(a.lambda)) return {};  // no finite fit at any P0 (a NaN among the data)
 
   ConsolidationFit f;
   f.converged = a.converged;

@@ -56,8 +56,9 @@ struct JointConsolidationFit {
 // 1/Phi of the formula.
 double consolidation_curve(double x, double lambda, double phi_m, double alpha, double p0, double phi0);
 
-// An empty fit (points = 0) for fewer than kConsolidationMinimumPoints states. The errors: a
-// residual bootstrap (the fitted values plus the residuals drawn with replacement).
+// An empty fit (points = 0) for fewer than kConsolidationMinimumPoints states, or when no fit is
+// finite (a NaN among the data). The errors: a residual bootstrap (the fitted values plus the
+// residuals drawn with replacement), half the width of the central 68% of the replicates.
 ConsolidationFit fit_consolidation(const std::vector<double>& pressure, const std::vector<double>& phi,
                                    const BootstrapOptions& bootstrap = {});
 

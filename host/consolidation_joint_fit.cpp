@@ -52,6 +52,7 @@ JointConsolidationFit fit_consolidation_jointly(const std::vector<CompressionCur
   if (grid.empty()) return {};
   const std::vector<ProfilePoint> profile = consolidation::fit_profile(curves, grid);
   const consolidation::Average a = consolidation::average_over_p0(curves, profile);
+  if (!std::isfinite(a.lambda)) return {};  // no finite fit at any P0 (a NaN among the data)
 
   JointConsolidationFit f;
   f.converged = a.converged;

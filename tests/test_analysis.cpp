@@ -347,6 +347,10 @@ TEST(ConsolidationFit, TooFewStatesGiveAnEmptyFit) {
   EXPECT_TRUE(std::isnan(f.lambda));
   EXPECT_EQ(fit_consolidation({}, {}).points, 0);
   EXPECT_EQ(fit_consolidation({0.1}, {0.5}).points, 0);
+  CompressionCurve broken = noisy_curve(k, 1e-3, rng);
+  broken.phi[10] = NAN;
+  EXPECT_EQ(fit_consolidation(broken.pressure, broken.phi, {5}).points, 0);
+  EXPECT_EQ(fit_consolidation_jointly({broken, broken}, {5}).runs, 0);
   EXPECT_EQ(fit_consolidation_jointly({}).runs, 0);
   EXPECT_EQ(fit_consolidation_jointly({short_curve, short_curve}).runs, 0);
   // The short curve left out; one curve left: a fit without errors.
