@@ -91,6 +91,14 @@ struct BinGrid {
   int nx, ny;
 };
 
+// Bin of reduced coordinate s among n. A NaN or a value outside [0, 1) lands in an edge bin
+// instead of indexing outside the grid (int(NaN) is undefined): a broken position must reach the
+// finite watchdog (host/finite_watchdog.hpp), not crash the build.
+KOKKOS_INLINE_FUNCTION int bin_index(double s, int n) {
+  const double x = s * n;
+  return x > 0.0 ? (x < double(n) ? int(x) : n - 1) : 0;
+}
+
 // Visits the listed neighbors j > i of disk i in the 3x3 bins around it. With fewer than 3 bins
 // along an axis the -1 and +1 neighbors coincide, so the stencil shrinks.
 struct NeighborStencil {
@@ -156,8 +164,8 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell,
   IndexView bin_count("bin_count", n_bins);
   Kokkos::parallel_for(
       "cohdem::bin_particles", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
-        const int bx = dm::min(int(s(k, 0) * grid.nx), grid.nx - 1);
-        const int by = dm::min(int(s(k, 1) * grid.ny), grid.ny - 1);
+        const int bx = bin_index(s(k, 0), grid.nx);
+        const int by = bin_index(s(k, 1), grid.ny);
         bin_of(k) = bx + grid.nx * by;
         Kokkos::atomic_increment(&bin_count(bin_of(k)));
       });

@@ -2,6 +2,8 @@
 // carrying of contact history across rebuilds.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "disk_setup.hpp"
@@ -81,6 +83,28 @@ TEST(NeighborList, CellTooSmallIsRefused) {
   NeighborList list;
   Contacts out, none;
   EXPECT_THROW(list.build(core.particles(), cell, none, out), std::runtime_error);
+}
+
+// A NaN or infinite position (a run gone wrong) is binned at an edge, not outside the grid: the
+// build lists no pair of that disk and every pair of the others, so that the NaN reaches the
+// finite watchdog instead of crashing the build.
+TEST(NeighborList, NonFinitePositionsStayInsideTheGrid) {
+  const PeriodicCell cell = square_cell(20.0);
+  DemCore core(ContactParams{}, NeighborSettings{});
+  place(core, random_disks(300, 20.0, 20.0, 11), cell);
+  ParticleSnapshot p = copy_to_host(core.particles());
+  p.sx[5] = std::nan("");
+  p.sy[9] = std::numeric_limits<double>::infinity();
+  p.sx[12] = -std::numeric_limits<double>::infinity();
+  copy_to_device(p, core.particles());
+  NeighborList list;
+  Contacts fast, slow, none;
+  list.build(core.particles(), cell, none, fast);
+  build_pairs_brute_force(core.particles(), cell, 0.1, slow);
+  EXPECT_GT(slow.size(), 0);
+  EXPECT_EQ(pairs_of(fast), pairs_of(slow));
+  for (const auto& [i, j] : pairs_of(fast))
+    for (int bad : {5, 9, 12}) EXPECT_TRUE(i != bad && j != bad) << i << "-" << j;
 }
 
 // Through a long run with cell deformation, the list always holds every interacting pair: the
