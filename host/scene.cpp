@@ -341,6 +341,19 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
     r.require(n.local_damping >= 0 && n.local_damping < 1, "local_damping", n.local_damping, "[0, 1)");
 }
 
+// The neighbor list's nearest-image convention needs a cell at least twice the neighbor cutoff
+// (d_max + D0 + skin) wide. The cell shrinks under compression, so N disks of the mean area must
+// give that width even at the densest packing: too few disks are refused here, not mid-run.
+void check_cell_holds_cutoff(const TableReader& r, const Scene& s) {
+  const double a = s.grains.d_max, b = s.grains.d_min;
+  const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
+  const double cutoff = a + (s.material.f0 > 0 ? s.material.d0 : 0.0) + s.numerics.skin * a;
+  const double fewest = std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
+  r.require(s.sample.n >= fewest, "N", s.sample.n, fmt::format("[{}, 100000000] for these grains, D0 and skin", fewest),
+            fmt::format("the periodic cell must stay at least twice the neighbor cutoff d_max + D0 + skin = {:.4g} "
+                        "wide even at the densest packing (Phi = {})", cutoff, kHexagonalPacking));
+}
+
 void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
   r.positive("force", e.force);
   r.positive("moment", e.moment);
@@ -401,9 +414,9 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
   s.material.k_r = rolling_stiffness(s.material, s.grains);
-  read_sample(reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
-                                "aggregation_time"}),
-              s.material, s.sample);
+  const TableReader sample = reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
+                                                "aggregation_time"});
+  read_sample(sample, s.material, s.sample);
   const TableReader program = reader(
       "program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
                   "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure",
@@ -415,6 +428,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
   read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass",
                                     "cell_damping", "check_every", "local_damping"}),
                 s.material, s.grains, s.numerics);
+  check_cell_holds_cutoff(sample, s);
   read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
                    s.equilibrium);
   read_output(reader("output", {"directory", "timeseries_every", "progress_seconds", "render", "render_width"}),

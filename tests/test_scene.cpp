@@ -157,6 +157,23 @@ TEST(Scene, StableDtFraction) {
                    2 / std::sqrt(2 * m.k_r / i_min) / std::sqrt(3.0) / std::sqrt(0.25 / m.k_n));
 }
 
+// The neighbor list needs a cell twice its cutoff wide, even at the densest packing: with the
+// default grains (mean disk area pi/4 7/12), D0 = 1e-3 and skin 0.1 that takes N >= 10.
+TEST(Scene, FewestDisksFollowTheNeighborCutoff) {
+  EXPECT_EQ(parse_scene("[sample]\nN = 10\n" + kProgram, "t.toml").sample.n, 10);
+  const std::string nine = error_of("[sample]\nN = 9\n" + kProgram);
+  for (const char* part : {"sample.N = 9 is out of range", "[10, 100000000]", "d_max + D0 + skin = 1.101",
+                           "densest packing"})
+    EXPECT_NE(nine.find(part), std::string::npos) << "missing '" << part << "' in: " << nine;
+  // A wider skin and range need more disks; without adhesion D0 does not count.
+  EXPECT_NE(error_of("[material]\nD0 = 0.5\n[numerics]\nskin = 0.5\n[sample]\nN = 20\n" + kProgram)
+                .find("[32, 100000000]"),
+            std::string::npos);
+  EXPECT_EQ(parse_scene("[material]\nF0 = 0\nD0 = 5\n[sample]\nN = 10\n[program]\nP_over_KN = 1e-4\n", "t.toml")
+                .sample.n,
+            10);
+}
+
 TEST(Scene, MissingFile) {
   try {
     load_scene("/nonexistent/scene.toml");
@@ -224,6 +241,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ZeroDmin", "[grains]\nd_min = 0\n" + P, {"grains.d_min = 0", "(0, d_max"}},
         BadInput{"ZeroMass", "[grains]\nmass_max = 0\n" + P, {"grains.mass_max = 0", "(0, inf)"}},
         BadInput{"NTooSmall", "[sample]\nN = 1\n" + P, {"sample.N = 1", "[2, 100000000]"}},
+        BadInput{"NTooFewForTheCell", "[sample]\nN = 3\n" + P,
+                 {"sample.N = 3 is out of range", "[10, 100000000]", "neighbor cutoff"}},
         BadInput{"NTooLarge", "[sample]\nN = 200000000\n" + P, {"sample.N = 200000000", "[2,"}},
         BadInput{"SampleType", "[sample]\ntype = \"grid\"\n" + P,
                  {"sample.type = \"grid\"", "\"type1\" | \"type2\" | \"cohesionless\""}},
