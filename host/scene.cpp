@@ -500,8 +500,12 @@ double Scene::force_scale() const {
 }
 
 // Modes of one contact between two of the lightest disks (m, I = m d_min^2 / 8, R = d_min / 2):
-// normal (damped), tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling.
-// dt_c = 2 (sqrt(1 + zeta^2) - zeta) / omega; divided by sqrt(3) for up to ~6 contacts per disk.
+// normal, tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling, each with
+// the damping ratio of its dashpot; divided by sqrt(3) for up to ~6 contacts per disk. The
+// critical step of velocity Verlet with a dashpot fed the half-step velocity (the tangential
+// and rolling ones) is 2 (sqrt(1 + zeta^2) - zeta) / omega. The normal dashpot reads the velocity
+// predicted at the end of the step, v + dt a: the amplification matrix then has the real
+// eigenvalue -1 at (omega dt)^2 + 8 zeta (omega dt) = 4, i.e. zeta counts twice.
 double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains) {
   const double ratio = grains.d_min / grains.d_max;
   const double m = grains.mass_max * ratio * ratio;
@@ -510,12 +514,15 @@ double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains
   auto critical = [](double omega, double zeta) {
     return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega;
   };
-  double dt = critical(std::sqrt(2.0 * material.k_n / m), damping_ratio(material.e_n));
+  double dt = critical(std::sqrt(2.0 * material.k_n / m), 2.0 * damping_ratio(material.e_n));
   const double inv_m_t = 2.0 / m + 2.0 * radius * radius / inertia;
-  dt = std::min(dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t), 0.0));
+  // alpha_t = 2 zeta_t sqrt(m_ij K_T) with m_ij = m / 2 acts on a mode of mass m / 6: its damping
+  // ratio is sqrt(3) zeta_t.
+  dt = std::min(dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t),
+                             std::sqrt(3.0) * material.tangential_damping));
   const double k_r = rolling_stiffness(material, grains);
   if (material.mu_r > 0 && k_r > 0)
-    dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), 0.0));
+    dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), material.rolling_damping));
   return dt / std::sqrt(3.0) / std::sqrt(m / material.k_n);
 }
 

@@ -146,15 +146,22 @@ TEST(Scene, StableDtFraction) {
   const double pi = 3.14159265358979323846;
   const double zeta = -ln_e / std::sqrt(pi * pi + ln_e * ln_e);
   EXPECT_NEAR(parse_scene(kProgram, "t.toml").contact_params().zeta, zeta, 1e-14);
-  const double normal = 2 * (std::sqrt(1 + zeta * zeta) - zeta) / std::sqrt(2.0) / std::sqrt(3.0);
+  // The normal dashpot reads the predicted end-of-step velocity: zeta counts twice.
+  const double normal = 2 * (std::sqrt(1 + 4 * zeta * zeta) - 2 * zeta) / std::sqrt(2.0) / std::sqrt(3.0);
   EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), normal);
   m.e_n = 1;  // undamped: the tangential-rotational mode (1/m_eff = 6/m) is then the limit
   EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 / std::sqrt(6.0) / std::sqrt(3.0));
+  m.tangential_damping = 1;  // its dashpot acts on the mode of mass m/6 with ratio sqrt(3) zeta_t
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 * (2 - std::sqrt(3.0)) / std::sqrt(6.0) / std::sqrt(3.0));
+  m.tangential_damping = 0;
   m.mu_r = 0.1;  // stiff rolling: omega_r = sqrt(2 K_R / I), I = m_min d_min^2 / 8
   m.k_r = 1e2 * m.k_n;
   const double i_min = 0.25 * 0.25 / 8;
   EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g),
                    2 / std::sqrt(2 * m.k_r / i_min) / std::sqrt(3.0) / std::sqrt(0.25 / m.k_n));
+  m.rolling_damping = 0.5;  // fed the half-step spin, like the tangential one
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 * (std::sqrt(1.25) - 0.5) / std::sqrt(2 * m.k_r / i_min) /
+                                                 std::sqrt(3.0) / std::sqrt(0.25 / m.k_n));
 }
 
 // The neighbor list needs a cell twice its cutoff wide, even at the densest packing: with the
@@ -290,7 +297,9 @@ INSTANTIATE_TEST_SUITE_P(
                  {"program.on_failure = \"retry\"", "\"stop\" | \"continue\""}},
         BadInput{"ProgramType", P + "type = \"shear\"\n", {"program.type", "\"compress\""}},
         BadInput{"DtBeyondStability", "[numerics]\ndt_fraction = 0.5\n" + P,
-                 {"numerics.dt_fraction = 0.5", "(0, 0.392", "stability estimate"}},
+                 {"numerics.dt_fraction = 0.5", "(0, 0.2339]", "stability estimate"}},
+        BadInput{"DtBeyondDampedNormalMode", "[numerics]\ndt_fraction = 0.3\n" + P,
+                 {"numerics.dt_fraction = 0.3", "(0, 0.2339]", "stability estimate"}},
         BadInput{"DtZero", "[numerics]\ndt_fraction = 0\n" + P, {"numerics.dt_fraction = 0"}},
         BadInput{"DefaultDtUnstable", "[material]\nmu_R = 0.1\nK_R = 1e7\n" + P,
                  {"numerics.dt_fraction = 0.05", "default value", "stability estimate"}},
