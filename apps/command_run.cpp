@@ -9,9 +9,11 @@
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <utility>
 
 #include "commands.hpp"
 #include "host/campaign.hpp"
+#include "host/finite_watchdog.hpp"
 #include "host/run_file.hpp"
 #include "host/sample_run.hpp"
 #include "host/scene.hpp"
@@ -21,6 +23,16 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotEquilibrated = 3;
+constexpr int kExitNumericalFailure = 4;  // a NaN or an infinity in the dynamics (host/finite_watchdog.hpp)
+
+// "force, kinetic": the criteria of SPEC section 5 that did not hold.
+std::string unmet_criteria(const EquilibriumFlags& c) {
+  std::string out;
+  for (const auto& [held, name] : {std::pair{c.force, "force"}, {c.moment, "moment"}, {c.stress, "stress"},
+                                   {c.kinetic, "kinetic"}})
+    if (!held) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
 
 std::string type_list(const Scene& s) {
   std::string out;
@@ -132,8 +144,9 @@ int run_command(const RunOptions& options) {
                    r.stage_time / scene.inertial_time_at(st.pressure), r.wall_seconds, s.phi, s.z, s.z_plus,
                    s.z_minus, s.z_zero, s.distant);
         if (!r.equilibrated && st.kind == Stage::Kind::relax)
-          fmt::print(stderr, "cohdem: {} state {} ({}) NOT equilibrated within {} T0{}\n", name, r.stage, st.label,
-                     scene.program.max_time, scene.program.stop_on_failure ? "; the sample stops here" : "; going on");
+          fmt::print(stderr, "cohdem: {} state {} ({}) NOT equilibrated within {} T0 (criteria not met: {}){}\n", name,
+                     r.stage, st.label, scene.program.max_time, unmet_criteria(r.criteria),
+                     scene.program.stop_on_failure ? "; the sample stops here" : "; going on");
         std::fflush(stdout);
       };
       const SampleOutcome out = run_sample(scene, id, cb);
@@ -153,6 +166,12 @@ int run_command(const RunOptions& options) {
       if (k + 1 == samples.size()) fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
     }
     return any_failed ? kExitNotEquilibrated : 0;
+  } catch (const NumericalFailure& e) {
+    fmt::print(stderr, "cohdem: {}\n", e.what());
+    return kExitNumericalFailure;
+  } catch (const SceneError& e) {  // an input the preparation cannot use (the message names the key)
+    fmt::print(stderr, "cohdem: {}\n", e.what());
+    return kExitBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return 1;

@@ -23,6 +23,7 @@ add_library(cohdem_host STATIC
   state_moduli.cpp
   state_picture.cpp
   simulation.cpp
+  finite_watchdog.cpp
   scene.cpp
 )
 target_link_libraries(cohdem_host PUBLIC cohdem_kernels cohdem_render cohdem::hdf5 tomlplusplus::tomlplusplus

@@ -11,7 +11,7 @@ namespace cohdem {
 // N disks at solid fraction phi in a square periodic cell, at rest: random sequential addition,
 // then `sweeps` hard-disk Monte Carlo sweeps (every disk tried once per sweep, the step adapted
 // towards half the moves accepted), so that it is an equilibrium fluid. Throws
-// std::runtime_error if random addition cannot reach phi.
+// SceneError, naming sample.phi, if random addition cannot reach phi.
 SystemState hard_disk_fluid(const GrainsSpec& grains, int n, double phi, std::uint64_t seed, int sweeps);
 
 // Gaussian velocities with zero total momentum and <|v|^2> = v0^2 (mean over the disks).

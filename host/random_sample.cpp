@@ -44,10 +44,11 @@ SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint
   for (int k = 0; k < n; ++k) {
     for (;;) {
       if (++attempts > max_attempts) {
+        // The scene asks for what the preparation cannot do: a bad input, like any refused key.
         std::ostringstream msg;
-        msg << "random insertion stalled after placing " << k << " of " << n
-            << " disks at solid fraction " << phi << ": use a lower sample.phi";
-        throw std::runtime_error(msg.str());
+        msg << "sample.phi = " << phi << " cannot be reached: random sequential insertion stalled after placing "
+            << k << " of " << n << " disks; allowed: a lower sample.phi for these grains";
+        throw SceneError(msg.str());
       }
       const double sx = rng.next(), sy = rng.next();
       const int bx = std::min(nb - 1, int(sx * nb)), by = std::min(nb - 1, int(sy * nb));

@@ -18,7 +18,8 @@ class UniformRandom {
 };
 
 // N disks with diameters uniform in [d_min, d_max], masses m (d/a)^2, inertia m d^2 / 8, in a
-// square cell sized for solid fraction phi, at rest. Throws if insertion stalls.
+// square cell sized for solid fraction phi, at rest. Throws SceneError, naming sample.phi, if
+// insertion stalls.
 SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint64_t seed);
 
 }  // namespace cohdem

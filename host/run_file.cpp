@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "host/finite_watchdog.hpp"
 #include "host/run_file_hdf5.hpp"
 
 namespace cohdem {
@@ -59,6 +61,21 @@ void check_record(const StateRecord& r) {
   require_equal(c.i.size(), c.j.size(), "contact");
   require_equal(c.i.size(), c.state.size(), "contact");
   for (const auto& [name, array] : kContactArrays) require_equal(c.i.size(), (c.*array).size(), "contact");
+}
+
+// Nothing non-finite is ever saved: a state or a time-series row holding a NaN or an infinity
+// is the sign of a failed run (finite_watchdog.hpp), never a result.
+void check_finite(const StateRecord& r, const std::vector<TimeSeriesRow>& rows) {
+  std::string bad = first_non_finite(r.state);
+  for (std::size_t k = 0; k < rows.size() && bad.empty(); ++k)
+    for (const auto& [field, member] : kSeriesFields)
+      if (!std::isfinite(rows[k].*member)) {
+        bad = "timeseries." + std::string(field) + " = " + std::to_string(rows[k].*member);
+        break;
+      }
+  if (!bad.empty())
+    throw NumericalFailure("RunFile::append: state \"" + r.label + "\" refused, file unchanged: " + bad +
+                           " is not finite");
 }
 
 void write_state(const Io& io, hid_t file, const StateRecord& r) {
@@ -267,6 +284,7 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
 void RunFile::append(const std::string& path, const StateRecord& record,
                      const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli) {
   check_record(record);
+  check_finite(record, rows);
   rewrite_safely(path, "append", [&](const Io& io, hid_t file) {
     const int index = count_states(io, file);
     write_state(io, file, record);

@@ -56,7 +56,9 @@ class RunFile {
   // Appends one state and the time-series rows since the previous append. Crash-safe: writes a
   // copy (path + ".tmp"), fsyncs it, renames it over the original, so a crash at any moment
   // leaves the previous file and every state already saved intact. Throws
-  // std::invalid_argument (file untouched) when the record's arrays have unequal lengths.
+  // std::invalid_argument (file untouched) when the record's arrays have unequal lengths, and
+  // NumericalFailure (finite_watchdog.hpp; file untouched) when the state or a row holds a NaN
+  // or an infinity: nothing non-finite is ever saved.
   // `moduli`, when given, is stored with the state in the same rewrite.
   static void append(const std::string& path, const StateRecord& record,
                      const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli = nullptr);

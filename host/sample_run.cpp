@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "host/finite_watchdog.hpp"
 #include "host/preparation.hpp"
 #include "host/run_file.hpp"
 #include "host/simulation.hpp"
@@ -118,7 +119,8 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
   SampleOutcome out;
   SystemState state;
   int next = 0;
-  if (std::filesystem::exists(path)) {
+  bool file_exists = std::filesystem::exists(path);
+  if (file_exists) {
     if (RunFile::scene_text(path) != scene.text)
       throw std::runtime_error(path + " was written by another scene; choose another output.directory");
     out.states = RunFile::state_count(path);
@@ -138,9 +140,6 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       next = last.stage + 1;
       state = std::move(last.state);
     }
-  } else {
-    std::filesystem::create_directories(scene.output.directory);
-    RunFile::create(path, scene.text);
   }
   for (int k = next; k < int(plan.size()); ++k) {
     const Stage& stage = plan[k];
@@ -154,22 +153,28 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
     const bool has_forces = k >= 2;
     std::vector<TimeSeriesRow> rows;
     StateRecord rec;
-    switch (stage.kind) {
-      case Stage::Kind::fluid: {
-        const auto t0 = Clock::now();
-        rec = make_record(scene, stage, k,
-                          hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed,
-                                          scene.sample.mc_sweeps));
-        rec.equilibrated = true;
-        rec.wall_seconds = seconds_since(t0);
-        break;
+    try {
+      switch (stage.kind) {
+        case Stage::Kind::fluid: {
+          const auto t0 = Clock::now();
+          rec = make_record(scene, stage, k,
+                            hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed,
+                                            scene.sample.mc_sweeps));
+          rec.equilibrated = true;
+          rec.wall_seconds = seconds_since(t0);
+          break;
+        }
+        case Stage::Kind::aggregate:
+          rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, rows);
+          break;
+        case Stage::Kind::relax:
+          rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, rows);
+          break;
       }
-      case Stage::Kind::aggregate:
-        rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, rows);
-        break;
-      case Stage::Kind::relax:
-        rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, rows);
-        break;
+    } catch (const NumericalFailure& e) {
+      // Nothing of this stage is written: the states saved before it stay as they are.
+      throw NumericalFailure(fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
+                                         "keeps its {} earlier state(s)", path, k, stage.label, e.what(), k));
     }
     (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
     std::optional<ModuliResult> moduli;
@@ -181,6 +186,11 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       out.moduli_seconds += seconds_since(moduli_start);
     }
     const auto written = Clock::now();
+    if (!file_exists) {  // created with its first state: a sample refused at its start leaves no file
+      std::filesystem::create_directories(scene.output.directory);
+      RunFile::create(path, scene.text);
+      file_exists = true;
+    }
     RunFile::append(path, rec, rows, moduli ? &*moduli : nullptr);  // state and moduli: one rewrite
     out.output_seconds += seconds_since(written);
     if (scene.output.render) {

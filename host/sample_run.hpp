@@ -47,7 +47,10 @@ struct SampleOutcome {
   double moduli_seconds = 0;  // [program] moduli: the stiffness matrices and their run-file writes
 };
 
-// Throws std::runtime_error for a run file written by another scene or unreadable.
+// Throws std::runtime_error for a run file written by another scene or unreadable, SceneError
+// when the preparation cannot use the scene (random insertion stalls), NumericalFailure
+// (finite_watchdog.hpp) when the dynamics produce a NaN or an infinity. A failed stage writes
+// nothing: the run file, created with the sample's first state, keeps the states saved before.
 SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCallbacks& callbacks);
 
 }  // namespace cohdem

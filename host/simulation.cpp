@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "finite_watchdog.hpp"
+
 namespace cohdem {
 namespace {
 
@@ -48,6 +50,7 @@ Simulation::Simulation(const Scene& scene, const SystemState& state, bool has_fo
       dt_(scene.time_step()),
       step_(state.step),
       timeseries_every_(scene.output.timeseries_every) {
+  check_finite_start(state);  // finite_watchdog.hpp: nothing non-finite reaches the kernels
   copy_to_device(state.particles, core_.particles());
   for (double d : state.particles.diameter) grain_area_ += M_PI * d * d / 4.0;
   if (has_forces) {
@@ -57,6 +60,7 @@ Simulation::Simulation(const Scene& scene, const SystemState& state, bool has_fo
   } else {
     totals_ = core_.evaluate(periodic_cell_of(cell_));
     update_stress();
+    check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // finite_watchdog.hpp
   }
 }
 
@@ -79,6 +83,7 @@ const StepTotals& Simulation::step() {
   control_.end_step(cell_, stress_, dt_);
   ++step_;
   time_ += dt_;
+  check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // before anything is recorded
   if (step_ % timeseries_every_ == 0) record_row();
   return totals_;
 }

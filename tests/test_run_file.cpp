@@ -20,13 +20,16 @@
 #include <random>
 #include <thread>
 
+#include "host/finite_watchdog.hpp"
+
 namespace cohdem {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A state whose every value derives from `seed`, with awkward doubles (-0, subnormal, NaN with
-// a payload, infinities) among them so that any conversion would show.
+// A state whose every value derives from `seed`, with awkward finite doubles (-0, subnormal,
+// the extremes) among them so that any conversion would show. (NaN and infinities are refused:
+// NonFiniteStateIsRefusedAndFileUnchanged.)
 StateRecord make_record(int seed, int n_particles, int n_contacts) {
   std::mt19937_64 rng(1000 + seed);
   std::uniform_real_distribution<double> u(-10.0, 10.0);
@@ -39,9 +42,8 @@ StateRecord make_record(int seed, int n_particles, int n_contacts) {
   if (n_particles >= 4) {
     p.fx[0] = -0.0;
     p.fx[1] = std::numeric_limits<double>::denorm_min();
-    p.fx[2] = std::numeric_limits<double>::infinity();
-    std::uint64_t bits = 0x7ff8000000abcdefULL;  // quiet NaN with a payload
-    std::memcpy(&p.fx[3], &bits, sizeof bits);
+    p.fx[2] = std::numeric_limits<double>::max();
+    p.fx[3] = std::numeric_limits<double>::lowest();
   }
   ContactSnapshot& c = r.state.contacts;
   std::uniform_int_distribution<int> index(0, std::max(0, n_particles - 1)), state(1, 3);
@@ -303,6 +305,43 @@ TEST_F(RunFileTest, InconsistentRecordIsRefusedAndFileUnchanged) {
   bad.state.contacts.state.push_back(1);
   EXPECT_THROW(RunFile::append(file, bad, {}), std::invalid_argument);
   EXPECT_EQ(RunFile::state_count(file), 0);
+}
+
+// Nothing non-finite is ever saved: a NaN or an infinity anywhere in the state or its rows is
+// refused, naming it, and the file is left as it was.
+TEST_F(RunFileTest, NonFiniteStateIsRefusedAndFileUnchanged) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  RunFile::append(file, make_record(1, 10, 4), make_rows(1));
+  const std::string before = bytes_of(file);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  auto refused = [&](const StateRecord& r, const std::vector<TimeSeriesRow>& rows, const std::string& words) {
+    try {
+      RunFile::append(file, r, rows);
+      ADD_FAILURE() << "accepted a state with " << words;
+    } catch (const NumericalFailure& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("file unchanged"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(bytes_of(file), before);
+    EXPECT_FALSE(fs::exists(file + ".tmp"));
+  };
+  StateRecord bad = make_record(2, 10, 4);
+  bad.state.particles.vx[6] = nan;
+  refused(bad, {}, "particles.vx[6] = nan is not finite");
+  bad = make_record(2, 10, 4);
+  bad.state.contacts.rolling_moment[3] = -inf;
+  refused(bad, {}, "contacts.rolling_moment[3] = -inf");
+  bad = make_record(2, 10, 4);
+  bad.state.cell.length[1] = inf;
+  refused(bad, {}, "cell_length[1] = inf");
+  bad = make_record(2, 10, 4);
+  bad.state.stress[1][0] = nan;
+  refused(bad, {}, "stress[1][0] = nan");
+  std::vector<TimeSeriesRow> rows = make_rows(2);
+  rows[0].kinetic = nan;
+  refused(make_record(2, 10, 4), rows, "timeseries.kinetic = nan");
+  EXPECT_EQ(RunFile::state_count(file), 1);
 }
 
 TEST_F(RunFileTest, StaleTmpFromAnInterruptedAppendIsReplaced) {
