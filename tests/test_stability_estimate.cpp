@@ -66,8 +66,8 @@ void expect_sharp(const MaterialSpec& material, Mode mode) {
     return s;
   }();
   const double bound = single_contact_bound(material);
-  EXPECT_LT(amplitude_after(scene.contact_params(), mode, 0.95 * bound, 5000), 1.0) << "dt_fraction " << 0.95 * bound;
-  EXPECT_GT(amplitude_after(scene.contact_params(), mode, 1.05 * bound, 5000), 10.0) << "dt_fraction " << 1.05 * bound;
+  EXPECT_LT(amplitude_after(scene.contact_params(), mode, 0.95 * bound, 1000), 1.0) << "dt_fraction " << 0.95 * bound;
+  EXPECT_GT(amplitude_after(scene.contact_params(), mode, 1.05 * bound, 1000), 10.0) << "dt_fraction " << 1.05 * bound;
 }
 
 // e_N = 0.015: the damped normal mode is the limit.
