@@ -15,6 +15,7 @@
 #include "host/state_moduli.hpp"
 #include "host/run_analysis.hpp"
 #include "host/state_picture.hpp"
+#include "kernels/neighbor_list.hpp"
 
 namespace cohdem {
 namespace {
@@ -175,6 +176,12 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       // Nothing of this stage is written: the states saved before it stay as they are.
       throw NumericalFailure(fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
                                          "keeps its {} earlier state(s)", path, k, stage.label, e.what(), k));
+    } catch (const CellTooSmall& e) {
+      // The scene check of N assumes no disk packing beyond 0.9069; large overlaps (P near K_N)
+      // pack denser, and the cell of a small sample then shrinks below the neighbor cutoff.
+      throw SceneError(fmt::format("{}: state {} ({}): sample.N = {} is too small for this run: {}; allowed: a "
+                                   "larger sample.N; nothing of this state was saved",
+                                   path, k, stage.label, scene.sample.n, e.what()));
     }
     (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
     std::optional<ModuliResult> moduli;

@@ -151,7 +151,7 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell,
       msg << "periodic cell length L" << a + 1 << " = " << cell.length[a]
           << " is below twice the neighbor cutoff (" << 2.0 * cutoff
           << "): the nearest-image convention needs a larger cell";
-      throw std::runtime_error(msg.str());
+      throw CellTooSmall(msg.str());
     }
   }
   const BinGrid grid{std::max(1, int(cell.length[0] / cutoff)), std::max(1, int(cell.length[1] / cutoff))};

@@ -3,11 +3,20 @@
 // every pair whose gap is below the interaction range plus the skin; it is rebuilt when the
 // largest displacement since the last build, plus the growth of separations due to the cell's own
 // strain, could have brought a pair from outside the list into range.
+#include <stdexcept>
+
 #include "contacts.hpp"
 #include "particles.hpp"
 #include "periodic_cell.hpp"
 
 namespace cohdem {
+
+// The cell became narrower than twice the neighbor cutoff, where the nearest-image convention
+// would miss pairs: thrown by NeighborList::build.
+class CellTooSmall : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 struct NeighborSettings {
   double range = 0.0;  // interaction range beyond contact (D0 with adhesion, else 0)
@@ -21,8 +30,8 @@ class NeighborList {
   const NeighborSettings& settings() const { return settings_; }
 
   // Builds the pair list of `particles` into `out`, carrying the tangential force and rolling
-  // moment of pairs already present in `previous` (which may be empty). Throws when the cell is
-  // too small for the nearest-image convention.
+  // moment of pairs already present in `previous` (which may be empty). Throws CellTooSmall when
+  // the cell is too small for the nearest-image convention.
   void build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous,
              Contacts& out);
 

@@ -56,7 +56,7 @@ if(NOT COHDEM_CUDA)
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
   cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_host)
-  cohdem_add_test(test_finite_watchdog SOURCES test_finite_watchdog.cpp LIBS cohdem_host)
+  cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_host)
   add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
            ${PROJECT_SOURCE_DIR})
   # Short preparations and programs: minutes, so run once, with 2 threads.

@@ -82,7 +82,7 @@ TEST(NeighborList, CellTooSmallIsRefused) {
   place(core, random_disks(3, 2.0, 2.0, 1), cell);
   NeighborList list;
   Contacts out, none;
-  EXPECT_THROW(list.build(core.particles(), cell, none, out), std::runtime_error);
+  EXPECT_THROW(list.build(core.particles(), cell, none, out), CellTooSmall);
 }
 
 // A NaN or infinite position (a run gone wrong) is binned at an edge, not outside the grid: the

@@ -1,6 +1,7 @@
-// The finite-value watchdog (host/finite_watchdog.hpp): a NaN in the dynamics stops the run at
-// once, naming the step, the quantity and the disk; a sample that fails that way, or is refused
-// at its start, writes nothing and leaves the states saved before intact.
+// How a run stops when it cannot go on: the finite-value watchdog (host/finite_watchdog.hpp)
+// stops it at the first NaN, naming the step, the quantity and the disk; an input the run cannot
+// use is a SceneError naming the key. Either way the failed state is not saved and the states
+// saved before stay intact.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -57,10 +58,10 @@ std::string bytes_of(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-class FiniteWatchdog : public ::testing::Test {
+class RunFailures : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cohdem_watchdog_" + std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() / ("cohdem_run_failures_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -73,7 +74,7 @@ class FiniteWatchdog : public ::testing::Test {
 };
 
 // The check itself: every total and cell value it reads, and the disk named from the particles.
-TEST_F(FiniteWatchdog, NamesTheStepTheQuantityAndTheDisk) {
+TEST_F(RunFailures, NamesTheStepTheQuantityAndTheDisk) {
   DemCore core(ContactParams{}, neighbors_for(ContactParams{}));
   const PeriodicCell cell = square_cell(20.0);
   place(core, {{2, 2, 1, 1}, {10, 10, 1, 1}, {15, 5, 1, 1}, {5, 15, 1, 1}}, cell);
@@ -101,7 +102,7 @@ TEST_F(FiniteWatchdog, NamesTheStepTheQuantityAndTheDisk) {
 }
 
 // Two coincident disks have no normal direction: the step's forces are NaN, and the step stops.
-TEST_F(FiniteWatchdog, NaNOfTheDynamicsStopsTheStep) {
+TEST_F(RunFailures, NaNOfTheDynamicsStopsTheStep) {
   const Scene s = scene();
   Simulation sim(s, random_sample(s.grains, s.sample.n, s.sample.phi, 1), false);
   for (int k = 0; k < 3; ++k) sim.step();  // finite: nothing to say
@@ -114,7 +115,7 @@ TEST_F(FiniteWatchdog, NaNOfTheDynamicsStopsTheStep) {
 }
 
 // A state holding a NaN (a damaged run file) never reaches the kernels.
-TEST_F(FiniteWatchdog, NonFiniteStartIsRefused) {
+TEST_F(RunFailures, NonFiniteStartIsRefused) {
   const Scene s = scene();
   SystemState start = random_sample(s.grains, s.sample.n, s.sample.phi, 1);
   start.particles.sx[3] = kNaN;
@@ -122,7 +123,7 @@ TEST_F(FiniteWatchdog, NonFiniteStartIsRefused) {
                   {"numerical failure at step 0", "the state to start from holds particles.sx[3] = nan"});
 }
 
-TEST_F(FiniteWatchdog, FirstNonFiniteNamesTheArrayAndIndex) {
+TEST_F(RunFailures, FirstNonFiniteNamesTheArrayAndIndex) {
   SystemState s;
   s.particles.resize(4);
   s.contacts.i = {0};
@@ -145,7 +146,7 @@ TEST_F(FiniteWatchdog, FirstNonFiniteNamesTheArrayAndIndex) {
 
 // Two coincident disks have no normal direction: the forces of the first evaluation are NaN.
 // The run file, holding the fluid saved before, is left exactly as it was.
-TEST_F(FiniteWatchdog, FailedStateIsNotSavedAndEarlierStatesStayIntact) {
+TEST_F(RunFailures, FailedStateIsNotSavedAndEarlierStatesStayIntact) {
   const Scene s = scene();
   const SampleId id{SampleType::type1, 1};
   const std::vector<Stage> plan = sample_plan(s, id.type);
@@ -175,7 +176,7 @@ TEST_F(FiniteWatchdog, FailedStateIsNotSavedAndEarlierStatesStayIntact) {
 
 // Random insertion cannot reach phi = 0.5 with 2000 of the default disks: a bad input naming
 // sample.phi, and no run file left behind (it is created with its first state).
-TEST_F(FiniteWatchdog, StalledPreparationIsABadInputAndWritesNothing) {
+TEST_F(RunFailures, StalledPreparationIsABadInputAndWritesNothing) {
   Scene dense = scene();
   dense.sample.n = 2000;
   dense.sample.phi = 0.5;
@@ -188,6 +189,25 @@ TEST_F(FiniteWatchdog, StalledPreparationIsABadInputAndWritesNothing) {
                                "a lower sample.phi"});
   }
   EXPECT_FALSE(fs::exists(sample_file(dense, SampleId{SampleType::type1, 1})));
+}
+
+// Contacts pressed at P = K_N overlap by about a diameter and pack far beyond the densest
+// packing the check of N assumes: a sample of 10 disks then shrinks below the neighbor cutoff.
+// A bad input (too few disks for this run) naming sample.N; the fluid saved before stays.
+TEST_F(RunFailures, CellShrunkBelowTheCutoffNamesN) {
+  const Scene s = scene("[material]\nK_N = 1e3\n[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n");
+  Scene small = s;
+  small.sample.n = 10;
+  small.program.pressure = small.program.max_pressure = 1e3;  // P* = 1000: P = K_N
+  small.program.max_time = 100;
+  try {
+    run_sample(small, SampleId{SampleType::type1, 1}, SampleCallbacks{});
+    ADD_FAILURE() << "no SceneError";
+  } catch (const SceneError& e) {
+    expect_contains(e.what(), {"state 1 (compression", "sample.N = 10 is too small for this run",
+                               "below twice the neighbor cutoff", "a larger sample.N", "nothing of this state was saved"});
+  }
+  EXPECT_EQ(RunFile::state_count(sample_file(small, SampleId{SampleType::type1, 1})), 1);
 }
 
 }  // namespace
