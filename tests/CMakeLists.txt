@@ -59,6 +59,12 @@ if(NOT COHDEM_CUDA)
   cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_host)
   add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
            ${PROJECT_SOURCE_DIR})
+  # Stability at the extremes (docs/ACCURACY.md): the fast cells of scripts/extremes.sh, each of
+  # which must equilibrate, report its budget missed or stop with a message; never crash, hang or
+  # save a NaN. `ctest -L extremes`.
+  add_test(NAME extremes_fast COMMAND ${PROJECT_SOURCE_DIR}/scripts/extremes.sh $<TARGET_FILE:cohdem> --fast)
+  set_tests_properties(extremes_fast PROPERTIES LABELS extremes TIMEOUT 300
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
   # Short preparations and programs: minutes, so run once, with 2 threads.
   add_executable(test_loading_program test_loading_program.cpp)
   target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_host)
