@@ -357,16 +357,17 @@ TEST_F(RunFileTest, StaleTmpFromAnInterruptedAppendIsReplaced) {
 // A child appends large states forever, reporting each completed append through a pipe; the
 // parent kills it with SIGKILL after a random delay. Every state reported (and possibly the one
 // in flight, if its rename happened) must be in the file and intact. Rounds go on until several
-// kills have hit an append in progress (a .tmp was left behind).
+// kills have hit an append in progress (a .tmp was left behind) and at least one append has
+// completed (on a loaded machine an append and its fsyncs can take tens of milliseconds).
 TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
   constexpr int kParticles = 3000, kContacts = 4000;
   const std::string kStale = "stale remains of a killed append";
   const std::string file = path("run.h5");
   RunFile::create(file, kScene);
   std::mt19937 rng(2024);
-  std::uniform_int_distribution<int> delay_ms(2, 40);
+  std::uniform_int_distribution<int> delay_ms(2, 80);
   int committed = 0, mid_append = 0, rounds = 0;
-  for (; rounds < 40 && (rounds < 8 || mid_append < 4); ++rounds) {
+  for (; rounds < 60 && (rounds < 8 || mid_append < 4 || committed == 0); ++rounds) {
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
     const int first = committed;
