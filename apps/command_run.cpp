@@ -25,13 +25,14 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitNotEquilibrated = 3;
 constexpr int kExitNumericalFailure = 4;  // a NaN or an infinity in the dynamics (host/finite_watchdog.hpp)
 
-// "force, kinetic": the criteria of SPEC section 5 that did not hold.
+// "force, kinetic": the criteria of SPEC section 5 that did not hold at the end of the budget.
 std::string unmet_criteria(const EquilibriumFlags& c) {
   std::string out;
   for (const auto& [held, name] : {std::pair{c.force, "force"}, {c.moment, "moment"}, {c.stress, "stress"},
                                    {c.kinetic, "kinetic"}})
     if (!held) out += (out.empty() ? "" : ", ") + std::string(name);
-  return out;
+  // The budget can end between two checks, on a step where all of them hold.
+  return out.empty() ? "none at the last step, which was not a check" : out;
 }
 
 std::string type_list(const Scene& s) {
