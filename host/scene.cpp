@@ -342,6 +342,19 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
   r.non_negative("local_damping_settle_time", n.local_damping_settle_time);
 }
 
+// The neighbor list's nearest-image convention needs a cell at least twice the neighbor cutoff
+// (d_max + D0 + skin) wide. The cell shrinks under compression, so N disks of the mean area must
+// give that width even at the densest packing: too few disks are refused here, not mid-run.
+void check_cell_holds_cutoff(const TableReader& r, const Scene& s) {
+  const double a = s.grains.d_max, b = s.grains.d_min;
+  const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
+  const double cutoff = a + (s.material.f0 > 0 ? s.material.d0 : 0.0) + s.numerics.skin * a;
+  const double fewest = std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
+  r.require(s.sample.n >= fewest, "N", s.sample.n, fmt::format("[{}, 100000000] for these grains, D0 and skin", fewest),
+            fmt::format("the periodic cell must stay at least twice the neighbor cutoff d_max + D0 + skin = {:.4g} "
+                        "wide even at the densest packing (Phi = {})", cutoff, kHexagonalPacking));
+}
+
 void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
   r.positive("force", e.force);
   r.positive("moment", e.moment);
@@ -402,9 +415,9 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
   s.material.k_r = rolling_stiffness(s.material, s.grains);
-  read_sample(reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
-                                "aggregation_time"}),
-              s.material, s.sample);
+  const TableReader sample = reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
+                                                "aggregation_time"});
+  read_sample(sample, s.material, s.sample);
   const TableReader program = reader(
       "program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
                   "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure",
@@ -417,6 +430,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
                                     "cell_damping", "check_every", "local_damping",
                                     "local_damping_settle_time"}),
                 s.material, s.grains, s.numerics);
+  check_cell_holds_cutoff(sample, s);
   read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
                    s.equilibrium);
   read_output(reader("output", {"directory", "timeseries_every", "progress_seconds", "render", "render_width"}),
@@ -488,8 +502,12 @@ double Scene::force_scale() const {
 }
 
 // Modes of one contact between two of the lightest disks (m, I = m d_min^2 / 8, R = d_min / 2):
-// normal (damped), tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling.
-// dt_c = 2 (sqrt(1 + zeta^2) - zeta) / omega; divided by sqrt(3) for up to ~6 contacts per disk.
+// normal, tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling, each with
+// the damping ratio of its dashpot; divided by sqrt(3) for up to ~6 contacts per disk. The
+// critical step of velocity Verlet with a dashpot fed the half-step velocity (the tangential
+// and rolling ones) is 2 (sqrt(1 + zeta^2) - zeta) / omega. The normal dashpot reads the velocity
+// predicted at the end of the step, v + dt a: the amplification matrix then has the real
+// eigenvalue -1 at (omega dt)^2 + 8 zeta (omega dt) = 4, i.e. zeta counts twice.
 double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains) {
   const double ratio = grains.d_min / grains.d_max;
   const double m = grains.mass_max * ratio * ratio;
@@ -498,12 +516,15 @@ double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains
   auto critical = [](double omega, double zeta) {
     return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega;
   };
-  double dt = critical(std::sqrt(2.0 * material.k_n / m), damping_ratio(material.e_n));
+  double dt = critical(std::sqrt(2.0 * material.k_n / m), 2.0 * damping_ratio(material.e_n));
   const double inv_m_t = 2.0 / m + 2.0 * radius * radius / inertia;
-  dt = std::min(dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t), 0.0));
+  // alpha_t = 2 zeta_t sqrt(m_ij K_T) with m_ij = m / 2 acts on a mode of mass m / 6: its damping
+  // ratio is sqrt(3) zeta_t.
+  dt = std::min(dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t),
+                             std::sqrt(3.0) * material.tangential_damping));
   const double k_r = rolling_stiffness(material, grains);
   if (material.mu_r > 0 && k_r > 0)
-    dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), 0.0));
+    dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), material.rolling_damping));
   return dt / std::sqrt(3.0) / std::sqrt(m / material.k_n);
 }
 

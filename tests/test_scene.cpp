@@ -146,15 +146,39 @@ TEST(Scene, StableDtFraction) {
   const double pi = 3.14159265358979323846;
   const double zeta = -ln_e / std::sqrt(pi * pi + ln_e * ln_e);
   EXPECT_NEAR(parse_scene(kProgram, "t.toml").contact_params().zeta, zeta, 1e-14);
-  const double normal = 2 * (std::sqrt(1 + zeta * zeta) - zeta) / std::sqrt(2.0) / std::sqrt(3.0);
+  // The normal dashpot reads the predicted end-of-step velocity: zeta counts twice.
+  const double normal = 2 * (std::sqrt(1 + 4 * zeta * zeta) - 2 * zeta) / std::sqrt(2.0) / std::sqrt(3.0);
   EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), normal);
   m.e_n = 1;  // undamped: the tangential-rotational mode (1/m_eff = 6/m) is then the limit
   EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 / std::sqrt(6.0) / std::sqrt(3.0));
+  m.tangential_damping = 1;  // its dashpot acts on the mode of mass m/6 with ratio sqrt(3) zeta_t
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 * (2 - std::sqrt(3.0)) / std::sqrt(6.0) / std::sqrt(3.0));
+  m.tangential_damping = 0;
   m.mu_r = 0.1;  // stiff rolling: omega_r = sqrt(2 K_R / I), I = m_min d_min^2 / 8
   m.k_r = 1e2 * m.k_n;
   const double i_min = 0.25 * 0.25 / 8;
   EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g),
                    2 / std::sqrt(2 * m.k_r / i_min) / std::sqrt(3.0) / std::sqrt(0.25 / m.k_n));
+  m.rolling_damping = 0.5;  // fed the half-step spin, like the tangential one
+  EXPECT_DOUBLE_EQ(stable_dt_fraction(m, g), 2 * (std::sqrt(1.25) - 0.5) / std::sqrt(2 * m.k_r / i_min) /
+                                                 std::sqrt(3.0) / std::sqrt(0.25 / m.k_n));
+}
+
+// The neighbor list needs a cell twice its cutoff wide, even at the densest packing: with the
+// default grains (mean disk area pi/4 7/12), D0 = 1e-3 and skin 0.1 that takes N >= 10.
+TEST(Scene, FewestDisksFollowTheNeighborCutoff) {
+  EXPECT_EQ(parse_scene("[sample]\nN = 10\n" + kProgram, "t.toml").sample.n, 10);
+  const std::string nine = error_of("[sample]\nN = 9\n" + kProgram);
+  for (const char* part : {"sample.N = 9 is out of range", "[10, 100000000]", "d_max + D0 + skin = 1.101",
+                           "densest packing"})
+    EXPECT_NE(nine.find(part), std::string::npos) << "missing '" << part << "' in: " << nine;
+  // A wider skin and range need more disks; without adhesion D0 does not count.
+  EXPECT_NE(error_of("[material]\nD0 = 0.5\n[numerics]\nskin = 0.5\n[sample]\nN = 20\n" + kProgram)
+                .find("[32, 100000000]"),
+            std::string::npos);
+  EXPECT_EQ(parse_scene("[material]\nF0 = 0\nD0 = 5\n[sample]\nN = 10\n[program]\nP_over_KN = 1e-4\n", "t.toml")
+                .sample.n,
+            10);
 }
 
 TEST(Scene, MissingFile) {
@@ -224,6 +248,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ZeroDmin", "[grains]\nd_min = 0\n" + P, {"grains.d_min = 0", "(0, d_max"}},
         BadInput{"ZeroMass", "[grains]\nmass_max = 0\n" + P, {"grains.mass_max = 0", "(0, inf)"}},
         BadInput{"NTooSmall", "[sample]\nN = 1\n" + P, {"sample.N = 1", "[2, 100000000]"}},
+        BadInput{"NTooFewForTheCell", "[sample]\nN = 3\n" + P,
+                 {"sample.N = 3 is out of range", "[10, 100000000]", "neighbor cutoff"}},
         BadInput{"NTooLarge", "[sample]\nN = 200000000\n" + P, {"sample.N = 200000000", "[2,"}},
         BadInput{"SampleType", "[sample]\ntype = \"grid\"\n" + P,
                  {"sample.type = \"grid\"", "\"type1\" | \"type2\" | \"cohesionless\""}},
@@ -271,7 +297,9 @@ INSTANTIATE_TEST_SUITE_P(
                  {"program.on_failure = \"retry\"", "\"stop\" | \"continue\""}},
         BadInput{"ProgramType", P + "type = \"shear\"\n", {"program.type", "\"compress\""}},
         BadInput{"DtBeyondStability", "[numerics]\ndt_fraction = 0.5\n" + P,
-                 {"numerics.dt_fraction = 0.5", "(0, 0.392", "stability estimate"}},
+                 {"numerics.dt_fraction = 0.5", "(0, 0.2339]", "stability estimate"}},
+        BadInput{"DtBeyondDampedNormalMode", "[numerics]\ndt_fraction = 0.3\n" + P,
+                 {"numerics.dt_fraction = 0.3", "(0, 0.2339]", "stability estimate"}},
         BadInput{"DtZero", "[numerics]\ndt_fraction = 0\n" + P, {"numerics.dt_fraction = 0"}},
         BadInput{"DefaultDtUnstable", "[material]\nmu_R = 0.1\nK_R = 1e7\n" + P,
                  {"numerics.dt_fraction = 0.05", "default value", "stability estimate"}},
