@@ -36,10 +36,10 @@ class Simulation {
 
   void set_cell_control(const CellControlSettings& settings);
   // Local damping of the grains' motion (kernels/integrator.hpp), for relaxations only. With
-  // `settle_time` > 0 it acts only once the contact counts have not changed for that long
-  // (damping_gate.hpp), checked at each equilibrium check of relax().
+  // `settle_time` > 0 it acts only once the contact counts have held for that long, within a
+  // small band (damping_gate.hpp), checked at each equilibrium check of relax().
   void set_local_damping(double lambda, double settle_time = 0.0) {
-    gate_ = DampingGate(lambda, settle_time);
+    gate_ = DampingGate(lambda, settle_time, size());
     core_.set_local_damping(gate_.initial());
   }
   const CellControl& cell_control() const { return control_; }
