@@ -109,7 +109,9 @@ void write_state(const Io& io, hid_t file, const StateRecord& r) {
   write_attr(io, g, "cell_length", s.cell.length, {2});
   write_attr(io, g, "cell_rate", s.cell.rate, {2});
   write_attr(io, g, "stress", &s.stress[0][0], {2, 2});
-  for (const auto& [name, field] : kMeasureFields) write_attr(io, g, name, &(r.measures.*field));
+  // Only relaxations measure them; other states carry none (never a NaN in the file).
+  if (std::isfinite(r.measures.max_force))
+    for (const auto& [name, field] : kMeasureFields) write_attr(io, g, name, &(r.measures.*field));
   Handle particles = create_group(io, g, "particles");
   for (const auto& [field, array] : kParticleArrays) write_array(io, particles, field, s.particles.*array);
   Handle contacts = create_group(io, g, "contacts");

@@ -33,8 +33,8 @@ struct StateSummary {
   int distant = 0;  // distant attractive pairs, 0 < h < D0
 };
 
-// What the equilibrium criterion measured when the stage ended (relaxations only; NaN when not
-// measured, and in files of format 2). Forces and moments are the largest over the disks, in
+// What the equilibrium criterion measured when the stage ended (relaxations only; NaN here, and
+// no attributes in the file, when not measured, as in files of format 2). Forces and moments are the largest over the disks, in
 // absolute units: the static net force and moment (criteria 1-2), the stress error of the static
 // forces (criterion 3), the kinetic energy per grain (criterion 4), and the net dashpot force and
 // moment, which the criteria leave out.
