@@ -2,12 +2,20 @@
 // force and moment on a disk (dash_F, dash_M): what the static criteria leave out.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <exception>
+#include <string>
 
 #include "commands.hpp"
 #include "host/run_file.hpp"
 
 namespace cohdem::app {
+namespace {
+
+// A measure of the equilibrium criterion, "-" for states that are not relaxations.
+std::string measure(double v) { return std::isnan(v) ? "-" : fmt::format("{:.2g}", v); }
+
+}  // namespace
 
 int info_command(const std::string& path) {
   try {
@@ -22,12 +30,12 @@ int info_command(const std::string& path) {
       const SystemState& s = r.state;
       const StateSummary& m = r.summary;
       fmt::print("{:>5} {:<26} {:>12.6g} {:>10} {:>6} {:>9.5f} {:>11.5g} {:>11.5g} {:>11.5g} {:>7.4f} {:>6.3f} {:>6.3f} "
-                 "{:>6.3f} {:>10.4g} {:>6}  {:<16} {:>8.2g} {:>8.2g}\n",
+                 "{:>6.3f} {:>10.4g} {:>6}  {:<16} {:>8} {:>8}\n",
                  k, r.label, s.time, s.step, s.particles.size(), m.phi, s.pressure, s.stress[0][0], s.stress[1][1], m.z,
                  m.z_plus, m.z_minus, m.z_zero, r.stage_time, r.equilibrated ? "yes" : "no",
                  fmt::format("{} {} {} {}", int(r.criteria.force), int(r.criteria.moment), int(r.criteria.stress),
                              int(r.criteria.kinetic)),
-                 r.measures.max_dashpot_force, r.measures.max_dashpot_moment);
+                 measure(r.measures.max_dashpot_force), measure(r.measures.max_dashpot_moment));
     }
     return 0;
   } catch (const std::exception& e) {
