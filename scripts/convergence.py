@@ -44,7 +44,10 @@ FAMILIES = {
 # Numerical settings, each a change of the shipped numerics (scenes/default.toml).
 AIDS_OFF = {"numerics": {"local_damping": 0.0}, "material": {"tangential_damping": 0.0, "rolling_damping": 0.0}}
 SETTINGS = {
-    "shipped": {},
+    "shipped": {},  # scenes/default.toml as it is
+    # The numerics shipped before this study: local damping from the start, both dashpots.
+    "old_default": {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 0.0},
+                    "material": {"tangential_damping": 0.3, "rolling_damping": 0.3}},
     "pure": AIDS_OFF,
     "no_local_damping": {"numerics": {"local_damping": 0.0}},
     "no_dashpots": {"material": {"tangential_damping": 0.0, "rolling_damping": 0.0}},
@@ -107,7 +110,7 @@ def scene_for(family, setting, seed, n, program, out):
     with open(os.path.join(ROOT, "scenes", "default.toml"), "rb") as f:
         scene = tomllib.load(f)
     scene["analysis"] = {"at_end": False}
-    scene["program"].update({"moduli": False})
+    scene["program"].update({"moduli": program == "full"})  # B and G along the program
     if "P_over_KN" in FAMILIES[family].get("program", {}):
         for key in ("P_star", "P_star_max"):
             scene["program"].pop(key, None)
