@@ -45,6 +45,19 @@ inline NeighborSettings neighbors_for(const ContactParams& p, double skin = 0.1,
   return NeighborSettings{p.f0 > 0 ? p.d0 : 0.0, skin, d_max};
 }
 
+// The history of one contact between disks 0 and 1 (spring parts of F_T and Gamma), for
+// DemCore::set_contacts.
+inline ContactSnapshot one_contact_history(double f_t, double gamma) {
+  ContactSnapshot h;
+  h.i = {0};
+  h.j = {1};
+  h.state = {kContact};
+  h.normal_force = {0.0};
+  h.tangential_force = {f_t};
+  h.rolling_moment = {gamma};
+  return h;
+}
+
 // Damping ratio of the normal dashpot for a restitution coefficient e.
 inline double zeta_of(double e) {
   const double l = std::log(e);

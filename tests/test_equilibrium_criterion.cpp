@@ -55,14 +55,7 @@ TEST(EquilibriumCriterion, RefusesAStateWhoseRollingDashpotCarriesTheMomentToler
   const double omega = gamma / (2.0 * alpha_r);  // omega_i - omega_j = 2 omega: the dashpot cancels gamma
   const double dist = 1.0 - p.f0 / p.k_n;
   place(core, {{5.0, 5.0, 1.0, 1.0, 0.0, 0.0, omega}, {5.0 + dist, 5.0, 1.0, 1.0, 0.0, 0.0, -omega}}, cell);
-  ContactSnapshot history;
-  history.i = {0};
-  history.j = {1};
-  history.state = {kContact};
-  history.normal_force = {0.0};
-  history.tangential_force = {0.0};
-  history.rolling_moment = {gamma};
-  core.set_contacts(history);
+  core.set_contacts(one_contact_history(0.0, gamma));
   const StepTotals totals = core.evaluate(cell);
 
   ASSERT_LT(totals.max_torque, 1e-3 * criterion.moment_tolerance());

@@ -66,15 +66,8 @@ TEST(StaticBalance, RollingDashpotMeasuredApartFromTheSpring) {
   const double dist = 1.0 - p.f0 / p.k_n;  // static normal force zero
   const double omega = 1e-3;
   place(core, {{5.0, 5.0, 1.0, 1.0, 0.0, 0.0, omega}, {5.0 + dist, 5.0, 1.0, 1.0, 0.0, 0.0, -omega}}, cell);
-  ContactSnapshot history;
-  history.i = {0};
-  history.j = {1};
-  history.state = {kContact};
-  history.normal_force = {0.0};
-  history.tangential_force = {0.0};
   const double gamma = 2e-4;  // below the bound mu_R F_N^e = 5e-3
-  history.rolling_moment = {gamma};
-  core.set_contacts(history);
+  core.set_contacts(one_contact_history(0.0, gamma));
   core.evaluate(cell);
   const StaticBalance b = core.static_balance();
   const double inertia = 1.0 / 8.0;
