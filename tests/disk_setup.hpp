@@ -58,6 +58,16 @@ inline ContactSnapshot one_contact_history(double f_t, double gamma) {
   return h;
 }
 
+// Two unit disks along x at the overlap where the static normal force is zero, spinning at
+// +omega and -omega: their contact points move together (no slip) while they turn relative to
+// each other at 2 omega, against a rolling spring holding `gamma`.
+inline void place_counter_rotating_pair(DemCore& core, const PeriodicCell& cell, double omega, double gamma) {
+  const ContactParams& p = core.params();
+  const double dist = 1.0 - p.f0 / p.k_n;
+  place(core, {{5.0, 5.0, 1.0, 1.0, 0.0, 0.0, omega}, {5.0 + dist, 5.0, 1.0, 1.0, 0.0, 0.0, -omega}}, cell);
+  core.set_contacts(one_contact_history(0.0, gamma));
+}
+
 // Damping ratio of the normal dashpot for a restitution coefficient e.
 inline double zeta_of(double e) {
   const double l = std::log(e);

@@ -53,9 +53,7 @@ TEST(EquilibriumCriterion, RefusesAStateWhoseRollingDashpotCarriesTheMomentToler
   const double gamma = 10.0 * criterion.moment_tolerance();
   const double alpha_r = 2.0 * p.zeta_r * std::sqrt(0.5 / 8.0 * p.k_r);  // I = m d^2 / 8
   const double omega = gamma / (2.0 * alpha_r);  // omega_i - omega_j = 2 omega: the dashpot cancels gamma
-  const double dist = 1.0 - p.f0 / p.k_n;
-  place(core, {{5.0, 5.0, 1.0, 1.0, 0.0, 0.0, omega}, {5.0 + dist, 5.0, 1.0, 1.0, 0.0, 0.0, -omega}}, cell);
-  core.set_contacts(one_contact_history(0.0, gamma));
+  place_counter_rotating_pair(core, cell, omega, gamma);
   const StepTotals totals = core.evaluate(cell);
 
   ASSERT_LT(totals.max_torque, 1e-3 * criterion.moment_tolerance());

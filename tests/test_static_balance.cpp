@@ -55,19 +55,16 @@ TEST(StaticBalance, DistantAttractionIsStatic) {
   EXPECT_EQ(b.max_dashpot_force, 0.0);  // no dashpot out of contact
 }
 
-// Two disks spinning the same way roll without sliding on each other (no slip) but turn
-// relative to each other: the rolling dashpot's moment is measured apart from the spring's.
+// Two disks spinning opposite ways do not slip on each other but turn relative to each other:
+// the rolling dashpot's moment is measured apart from the spring's.
 TEST(StaticBalance, RollingDashpotMeasuredApartFromTheSpring) {
   ContactParams p;
   p.mu_r = 0.005;
   p.zeta_r = 0.3;
   DemCore core(p, neighbors_for(p));
   const PeriodicCell cell = square_cell(10.0);
-  const double dist = 1.0 - p.f0 / p.k_n;  // static normal force zero
-  const double omega = 1e-3;
-  place(core, {{5.0, 5.0, 1.0, 1.0, 0.0, 0.0, omega}, {5.0 + dist, 5.0, 1.0, 1.0, 0.0, 0.0, -omega}}, cell);
-  const double gamma = 2e-4;  // below the bound mu_R F_N^e = 5e-3
-  core.set_contacts(one_contact_history(0.0, gamma));
+  const double omega = 1e-3, gamma = 2e-4;  // gamma below the bound mu_R F_N^e = 5e-3
+  place_counter_rotating_pair(core, cell, omega, gamma);
   core.evaluate(cell);
   const StaticBalance b = core.static_balance();
   const double inertia = 1.0 / 8.0;
