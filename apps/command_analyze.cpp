@@ -1,4 +1,4 @@
-// `cohdem analyze RUN.h5 ...`: the measurements of SPEC section 7 on every equilibrium state,
+// `cohdem analyze RUN.h5 ...`: the measurements of MODEL.md section 7 on every equilibrium state,
 // stored back into each run file, a table per run, the consolidation-curve fit per run and, for
 // several runs, their joint fit beside the mean and sample-to-sample scatter of the runs' own.
 // `cohdem plot`: the plots.

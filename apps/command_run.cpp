@@ -25,7 +25,7 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitNotEquilibrated = 3;
 constexpr int kExitNumericalFailure = 4;  // a NaN or an infinity in the dynamics (host/finite_watchdog.hpp)
 
-// "force, kinetic": the criteria of SPEC section 5 that did not hold at the end of the budget.
+// "force, kinetic": the criteria of MODEL.md section 5 that did not hold at the end of the budget.
 std::string unmet_criteria(const EquilibriumFlags& c) {
   std::string out;
   for (const auto& [held, name] : {std::pair{c.force, "force"}, {c.moment, "moment"}, {c.stress, "stress"},

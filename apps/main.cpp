@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   info_cmd->callback([&] { status = info_command(info_path); });
 
   RenderOptionsCli render;
-  auto* render_cmd = app.add_subcommand("render", "draw saved states offscreen as PNG (SPEC section 8)");
+  auto* render_cmd = app.add_subcommand("render", "draw saved states offscreen as PNG (docs/MODEL.md section 8)");
   render_cmd->add_option("file", render.file, "run file (HDF5)")->required();
   render_cmd->add_option("-o,--output", render.output, "PNG file (with --all: OUT_NNNNN.png)")->required();
   render_cmd->add_option("--state", render.state, "state index (default: the last)")->check(CLI::NonNegativeNumber);
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   render_cmd->callback([&] { status = render_command(render); });
 
   AnalyzeOptionsCli analyze;
-  auto* analyze_cmd = app.add_subcommand("analyze", "measurements of SPEC section 7 on the equilibrium states of run files");
+  auto* analyze_cmd = app.add_subcommand("analyze", "measurements of docs/MODEL.md section 7 on the equilibrium states of run files");
   analyze_cmd->add_option("files", analyze.files, "run files (HDF5); several: also their joint fit and the sample-to-sample scatter")
       ->required();
   analyze_cmd->add_option("--mesh-per-a", analyze.mesh_per_a,

@@ -1,7 +1,7 @@
 #pragma once
 // Motion of the periodic cell: fixed, at a prescribed strain rate, or stress-controlled by a
 // Parrinello-Rahman-type equation  M d2L_a/dt2 = (A / L_a)(sigma_a - P) - M c dL_a/dt,
-// with the strain-rate cap |dL_a/dt| / L_a <= eps_dot_max (SPEC section 4).
+// with the strain-rate cap |dL_a/dt| / L_a <= eps_dot_max (MODEL.md section 4).
 #include "kernels/periodic_cell.hpp"
 #include "system_state.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Fit of SPEC section 7's consolidation curve (regimes II and III), with x = P*:
+// Fit of MODEL.md section 7's consolidation curve (regimes II and III), with x = P*:
 //   1/Phi = 1/Phi0 - lambda ln{ (x/P0) [1 - exp(-(P1/x)^alpha)]^(1/alpha) },
 //   lambda ln(P1/P0) = 1/Phi0 - 1/Phi_M,
 // for x >= P0, where P0 is where the curve joins the straight line in the (ln P*, 1/Phi) plane.

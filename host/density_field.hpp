@@ -1,5 +1,5 @@
 #pragma once
-// Density correlations of a state (SPEC section 7): the indicator field of the disks on a
+// Density correlations of a state (MODEL.md section 7): the indicator field of the disks on a
 // regular periodic mesh, its FFT (FFTW), the scattering function I(k) = |chi_hat(k)|^2 / A
 // averaged over shells of |k|, the power law k^-d_F and the correlation length xi, and the pores
 // (connected void regions) with their mass-averaged radius of gyration xi'.

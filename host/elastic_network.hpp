@@ -1,5 +1,5 @@
 #pragma once
-// The linearized contact network of an equilibrium state (SPEC section 7, "Elastic moduli"):
+// The linearized contact network of an equilibrium state (MODEL.md section 7, "Elastic moduli"):
 // one bond per interacting pair with its geometry, static forces and stiffnesses. The stiffness
 // matrix, the moduli and the force increments are all built from it.
 #include <vector>

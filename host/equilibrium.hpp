@@ -1,5 +1,5 @@
 #pragma once
-// The equilibrium criterion of SPEC section 5 as one object with explicit tolerances.
+// The equilibrium criterion of MODEL.md section 5 as one object with explicit tolerances.
 #include <string>
 
 #include "kernels/dem_core.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The stages of one sample, from the hard-disk fluid to the end of its loading program (SPEC
+// The stages of one sample, from the hard-disk fluid to the end of its loading program (MODEL.md
 // section 6). Each stage ends in one saved state, so a run file's k-th state closes stage k and
 // a resumed run starts the next stage from the last state saved.
 #include <string>

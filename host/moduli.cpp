@@ -21,7 +21,7 @@ std::string describe_dof(const ElasticNetwork& net, int column) {
   return "disk " + std::to_string(disk) + " " + kComponent[column % 3];
 }
 
-// Voigt and Reuss estimates of a network (SPEC section 7; averages over every bond).
+// Voigt and Reuss estimates of a network (MODEL.md section 7; averages over every bond).
 void fill_estimates(const ElasticNetwork& net, ModuliResult& r) {
   r.bulk_voigt = 55.0 * net.z * net.phi * net.k_n / (112.0 * M_PI);
   r.shear_voigt = (net.k_n + net.k_t) / (2.0 * net.k_n) * r.bulk_voigt;

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic moduli of an equilibrium state from its contact stiffness matrix (SPEC section 7):
+// Elastic moduli of an equilibrium state from its contact stiffness matrix (MODEL.md section 7):
 // compliance under dsigma_1 and dsigma_2, C11, C22, C12, B and G, the Voigt and Reuss
 // estimates, and the contact force increments under an isotropic pressure increment.
 #include "host/moduli_result.hpp"

@@ -24,7 +24,7 @@ struct ModuliResult {
   // (compression positive) per unit contraction; the compliance S = C^-1.
   double c11 = 0, c22 = 0, c12 = 0, bulk = 0, shear = 0;
   double compliance[2][2] = {{0, 0}, {0, 0}};
-  // Estimates of SPEC section 7.
+  // Estimates of MODEL.md section 7.
   double bulk_voigt = 0, shear_voigt = 0, bulk_reuss = 0, z2 = 0;
   // Response to an isotropic pressure increment dP = 1: per bond (the state's contact-list
   // order of `pairs`), the increments of F_N, F_T and Gamma and the elastic energy.

@@ -1,5 +1,5 @@
 #pragma once
-// Initial states of SPEC section 6: the hard-disk fluid, Maxwell velocities, and the cluster
+// Initial states of MODEL.md section 6: the hard-disk fluid, Maxwell velocities, and the cluster
 // test of type-2 aggregation.
 #include <cstdint>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Rattlers of a cohesionless state (SPEC section 7): disks left with fewer than two
+// Rattlers of a cohesionless state (MODEL.md section 7): disks left with fewer than two
 // force-carrying contacts, found iteratively since removing one can unload its neighbours.
 #include <vector>
 

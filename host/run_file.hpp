@@ -20,13 +20,13 @@ struct TimeSeriesRow {
          max_moment = 0, z = 0;
 };
 
-// Which of the equilibrium criteria of SPEC section 5 held.
+// Which of the equilibrium criteria of MODEL.md section 5 held.
 struct EquilibriumFlags {
   bool force = false, moment = false, stress = false, kinetic = false;
   bool all() const { return force && moment && stress && kinetic; }
 };
 
-// Structure of a state (SPEC section 7): solid fraction and coordination numbers, z split by
+// Structure of a state (MODEL.md section 7): solid fraction and coordination numbers, z split by
 // the sign of the normal force, zero within a tolerance.
 struct StateSummary {
   double phi = 0, z = 0, z_plus = 0, z_minus = 0, z_zero = 0;

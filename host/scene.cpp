@@ -19,7 +19,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kHexagonalPacking = 0.9069;  // pi / (2 sqrt 3): no disk packing is denser
 
-// Unset stiffnesses (negative) resolve to the SPEC defaults; shared by parse and the derived
+// Unset stiffnesses (negative) resolve to the model's defaults (docs/MODEL.md section 3); shared by parse and the derived
 // quantities so a hand-built MaterialSpec behaves like a parsed one.
 double tangential_stiffness(const MaterialSpec& m) { return m.k_t < 0 ? m.k_n : m.k_t; }
 double rolling_stiffness(const MaterialSpec& m, const GrainsSpec& g) {

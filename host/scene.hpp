@@ -1,7 +1,7 @@
 #pragma once
 // A scene: material, grains, sample, loading program, numerics, equilibrium tolerances and
 // outputs, read from a TOML file. Values are in any consistent unit system; the defaults are
-// SPEC's, in units of the largest diameter a, the mass m of a disk of diameter a, and F0.
+// the model's, in units of the largest diameter a, the mass m of a disk of diameter a, and F0.
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -25,7 +25,7 @@ struct MaterialSpec {
   double mu_r = 0.0;   // [material] mu_R >= 0 (0: no rolling resistance)
   double e_n = 0.015;  // [material] e_N in (0, 1]
   // [material] rolling_damping in [0, 1]: damping ratio of an optional rolling dashpot, not in
-  // SPEC's law (0, the default); it vanishes at rest, so it changes no equilibrium state.
+  // the model's law (0, the default); it vanishes at rest, so it changes no equilibrium state.
   double rolling_damping = 0.0;
   double tangential_damping = 0.0;  // [material] tangential_damping in [0, 1]: the same for sliding
   double f0 = 1.0;     // [material] F0 >= 0 (0: cohesionless)
@@ -38,7 +38,7 @@ struct GrainsSpec {
   double mass_max = 1.0;  // [grains] mass_max = m, mass of a disk of diameter a, > 0
 };
 
-// Preparations of SPEC section 6.
+// Preparations of MODEL.md section 6.
 enum class SampleType { type1, type2, cohesionless };
 const char* sample_type_name(SampleType t);  // "type1", "type2", "cohesionless"
 
@@ -57,7 +57,7 @@ struct SampleSpec {
 // Exactly one of [program] P_star (= a P / F0, needs F0 > 0), P_over_KN or P (absolute) for the
 // pressure of the prepared sample, and the same unit for the rest (P_star_max, cycles, ...).
 struct ProgramSpec {
-  std::string type = "compress";  // [program] type: "compress" (stepwise, SPEC section 6)
+  std::string type = "compress";  // [program] type: "compress" (stepwise, MODEL.md section 6)
   double pressure = 0.0;          // resolved absolute pressure P >= 0 of the prepared sample
   double max_pressure = -1.0;     // [program] P_star_max (...): top of the compression, >= P; default P
   int steps_per_decade = 8;       // [program] steps_per_decade >= 1: pressure factor 10^(1/n) per step
@@ -86,7 +86,7 @@ struct NumericsSpec {
   double local_damping_settle_time = 5.0;
 };
 
-struct EquilibriumSpec {  // tolerance factors of SPEC section 5, all > 0
+struct EquilibriumSpec {  // tolerance factors of MODEL.md section 5, all > 0
   double force = 1e-5;    // [equilibrium] force: in units of F1
   double moment = 1e-5;   // [equilibrium] moment: in units of F1 a
   double stress = 1e-5;   // [equilibrium] stress: in units of F1 / a
@@ -102,7 +102,7 @@ struct OutputSpec {
   int render_width = 1600;             // [output] render_width: its width in pixels, 16..16384
 };
 
-// [analysis]: the measurements of SPEC section 7 (cohdem analyze, cohdem plot).
+// [analysis]: the measurements of MODEL.md section 7 (cohdem analyze, cohdem plot).
 struct AnalysisSpec {
   bool at_end = false;       // [analysis] at_end: analyze and plot each sample when it completes
   double mesh_per_a = 8;     // [analysis] mesh_per_a > 0: indicator mesh cells per diameter a

@@ -1,5 +1,5 @@
 #pragma once
-// Measurements of one equilibrium state (SPEC section 7, structure and forces): coordination
+// Measurements of one equilibrium state (MODEL.md section 7, structure and forces): coordination
 // split by the sign of the normal force, distant pairs, x22, rattlers, force distributions, the
 // mean force against its prediction, and the contact changes from the previous state.
 #include <vector>

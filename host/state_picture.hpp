@@ -1,5 +1,5 @@
 #pragma once
-// Pictures of saved states under their scene (SPEC section 8), written as PNG with the state's
+// Pictures of saved states under their scene (MODEL.md section 8), written as PNG with the state's
 // P*, Phi and N in the text metadata: shared by `cohdem render` and the loading programs.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// The contact law of one pair (SPEC section 3) as a value type with inline pieces, callable from
+// The contact law of one pair (MODEL.md section 3) as a value type with inline pieces, callable from
 // a kernel or from a unit test with two disks. Sign convention: normal forces positive in
 // compression; F_T is the component along t = n rotated by +90 degrees of the force on j from i.
 #include "device_math.hpp"
@@ -16,8 +16,8 @@ struct ContactParams {
   double f0 = 1.0;       // adhesion force F0 (0 disables adhesion)
   double d0 = 1e-3;      // range of the distant attraction D0
   double zeta = 0.8;     // damping ratio of the normal dashpot, from e_N
-  double zeta_t = 0.0;   // damping ratio of the optional tangential dashpot (0: SPEC's law)
-  double zeta_r = 0.0;   // damping ratio of the optional rolling dashpot (0: SPEC's law)
+  double zeta_t = 0.0;   // damping ratio of the optional tangential dashpot (0: the model's law)
+  double zeta_r = 0.0;   // damping ratio of the optional rolling dashpot (0: the model's law)
 };
 
 // Contact state bits stored per pair.
@@ -77,7 +77,7 @@ struct ContactLaw {
 
   // Optional rolling dashpot coefficient 2 zeta_r sqrt(I_ij K_R), constant per pair, acting on
   // omega_i - omega_j below the rolling threshold only: it vanishes at rest, so equilibrium states
-  // are those of SPEC's law.
+  // are those of the model's law.
   KOKKOS_INLINE_FUNCTION double rolling_dashpot(double i_i, double i_j) const {
     return Rolling ? 2.0 * p.zeta_r * dm::sqrt(i_i * i_j / (i_i + i_j) * p.k_r) : 0.0;
   }

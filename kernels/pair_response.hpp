@@ -88,7 +88,7 @@ KOKKOS_INLINE_FUNCTION PairResponse<R, Mask> respond(const Law& law, const Perio
     ft = ft + dm::select(contact & !out.sliding, -(old.alpha_t * slip), R(0.0));
     g_viscous = dm::select(contact & !out.rolling_limit, -(old.alpha_r * spin), R(0.0));
   }
-  out.f_n = fn_static;  // what balance means (SPEC section 5); the dashpot is in fx, fy only
+  out.f_n = fn_static;  // what balance means (MODEL.md section 5); the dashpot is in fx, fy only
   out.fx = fn * nx + ft * tx;
   out.fy = fn * ny + ft * ty;
   out.torque_i = -a.radius * ft + gm + g_viscous;

@@ -1,5 +1,5 @@
 #pragma once
-// The balance of the static forces (SPEC section 5): elastic and adhesive normal forces, the
+// The balance of the static forces (MODEL.md section 5): elastic and adhesive normal forces, the
 // spring parts of the tangential force and of the rolling moment. A dashpot force is motion, not
 // balance: a tiny relative velocity in a stiff dashpot can carry a whole force tolerance while
 // the kinetic energy stays far below its own, so the force and moment criteria are taken on the

@@ -1,5 +1,5 @@
 #pragma once
-// Pictures of states (SPEC section 8): the force network, the displacements between two states,
+// Pictures of states (MODEL.md section 8): the force network, the displacements between two states,
 // the force increments of the elastic response. Built from the plain state arrays.
 #include <string>
 #include <vector>

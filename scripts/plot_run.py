@@ -210,7 +210,7 @@ def plot_phi(runs):
 
 
 def consolidation_curve(fit, x):
-    """SPEC's fit: 1/Phi = 1/phi0 - lambda ln{ (x/P0) [1 - exp(-(P1/x)^alpha)]^(1/alpha) }."""
+    """The fit of MODEL.md section 7: 1/Phi = 1/phi0 - lambda ln{ (x/P0) [1 - exp(-(P1/x)^alpha)]^(1/alpha) }."""
     lam, alpha, p0, p1 = (float(fit[k]) for k in ("lambda", "alpha", "P0", "P1"))
     cutoff = (-np.expm1(-(p1 / x) ** alpha)) ** (1.0 / alpha)
     return 1.0 / float(fit["phi0"]) - lam * np.log(x / p0 * cutoff)

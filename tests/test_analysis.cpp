@@ -1,4 +1,4 @@
-// Measurements on states (SPEC section 7): the scattering function against Parseval, Bragg
+// Measurements on states (MODEL.md section 7): the scattering function against Parseval, Bragg
 // peaks and the disk form factor; the mesh solid fraction; coordination, rattlers, x22 and
 // contact changes on hand-built states; pores; the consolidation-curve fit on synthetic data, its
 // errors and its storage.

@@ -1,4 +1,4 @@
-// The equilibrium criterion (SPEC section 5) is taken on the static forces: a state whose net
+// The equilibrium criterion (MODEL.md section 5) is taken on the static forces: a state whose net
 // forces vanish only because a dashpot carries them is moving, not balanced, and is refused
 // even though its total forces and its kinetic energy pass.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Sample preparation and loading programs (SPEC section 6): the plan of stages, the hard-disk
+// Sample preparation and loading programs (MODEL.md section 6): the plan of stages, the hard-disk
 // fluid, Maxwell velocities, cluster counting, and short runs of each preparation and program.
 #include <gtest/gtest.h>
 

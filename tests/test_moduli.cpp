@@ -1,4 +1,4 @@
-// The stiffness matrix and the moduli against SPEC section 7's analytic checks, finite
+// The stiffness matrix and the moduli against MODEL.md section 7's analytic checks, finite
 // differences of the engine's own contact kernel, stability and the Voigt and Reuss bounds.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -97,7 +97,7 @@ TEST(Moduli, TriangularLatticeRespondsAffinely) {
 }
 
 // A straight chain of n equal disks, condensed onto its end disks (Schur complement), against
-// one contact of radius (n - 1) R with the compliances of SPEC section 7.
+// one contact of radius (n - 1) R with the compliances of MODEL.md section 7.
 Eigen::MatrixXd dense_disk_block(const ElasticNetwork& net) {
   StiffnessOptions o;
   o.pin_translations = false;

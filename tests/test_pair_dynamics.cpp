@@ -1,4 +1,4 @@
-// Two-disk dynamics against analytic results of the contact law (SPEC section 3).
+// Two-disk dynamics against analytic results of the contact law (MODEL.md section 3).
 #include <gtest/gtest.h>
 
 #include <algorithm>

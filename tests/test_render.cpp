@@ -1,4 +1,4 @@
-// The offscreen renderer: colours and thicknesses where SPEC section 8 puts them, periodic images,
+// The offscreen renderer: colours and thicknesses where MODEL.md section 8 puts them, periodic images,
 // empty states, bad input, PNG metadata, and a golden image against rendering changes.
 #include <gtest/gtest.h>
 #include <unistd.h>

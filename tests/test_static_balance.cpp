@@ -1,6 +1,6 @@
 // The balance of the static forces (kernels/static_balance.hpp) on hand-built pairs: the normal
 // dashpot and the optional tangential and rolling dashpots are measured apart from the static
-// forces, and the virial of the static forces is SPEC's stress formula without the dashpots.
+// forces, and the virial of the static forces is the model's stress formula without the dashpots.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Stress control (SPEC section 4) and equilibrium (section 5): samples compressed from a loose
+// Stress control (MODEL.md section 4) and equilibrium (section 5): samples compressed from a loose
 // random state end equilibrated by all four criteria, with sigma_1 and sigma_2 at P.
 #include <gtest/gtest.h>
 
