@@ -22,8 +22,8 @@ namespace cohdem::app {
 namespace {
 
 int run_child(const BenchOptions& o) {
-  const std::string file = (o.data_dir.empty() ? default_data_dir() : o.data_dir) + "/state" +
-                           o.child_state.substr(0, 1) + "_" + std::to_string(o.child_n) + ".data";
+  const std::string file = peer_state_file(o.data_dir.empty() ? default_data_dir() : o.data_dir, o.child_state,
+                                            o.child_n);
   const PeerState peer = read_lammps_data(file);
   const ContactParams params = workload_params(o.child_state);
   DemCore core(params, NeighborSettings{params.f0 > 0 ? params.d0 : 0.0, 0.1, 1.0});
@@ -60,6 +60,12 @@ int run_child(const BenchOptions& o) {
 
 int bench_command(const BenchOptions& o, const std::string& self) {
   if (o.child) return run_child(o);
+  const std::string problem =
+      bench_input_problem(o.data_dir.empty() ? default_data_dir() : o.data_dir, o.states, o.sizes, o.threads);
+  if (!problem.empty()) {
+    fmt::print(stderr, "cohdem bench: {}\n", problem);
+    return 2;
+  }
   fmt::print("cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
              "skin 0.1 a, local damping {}, backend {}, pair loop {}\n", o.steps, o.repeats, o.local_damping,
              ExecSpace::name(), pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Runs the LAMMPS peer benchmark (../shared/peers/lammps) and then `cohdem bench` on the same
+# Runs the LAMMPS peer benchmark (apps/bench/peers/lammps) and then `cohdem bench` on the same
 # states, back to back, and prints both tables. Nothing else should run meanwhile.
 # usage: scripts/bench_peers.sh [STEPS [REPEATS]]   (default 20000 steps, as the peer's inputs, and
 # 1 repeat; with REPEATS > 1 each LAMMPS run is repeated and the fastest loop time is kept, and
 # cohdem bench reports the fastest of as many timed blocks: a shared machine's noise)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-peers=${COHDEM_PEERS:-$root/../shared/peers/lammps}
+peers=$root/apps/bench/peers/lammps
 steps=${1:-20000}
 repeats=${2:-1}
 command -v lmp >/dev/null || { echo "bench_peers.sh: needs Debian's lammps (apt-get install lammps openmpi-bin)" >&2; exit 1; }
@@ -15,6 +15,7 @@ trap 'rm -rf "$work"' EXIT
 cp -r "$peers"/. "$work"/
 chmod -R u+w "$work"
 cd "$work"
+tar xJf data.tar.xz  # the states, data/stateA_N.data and data/stateB_N.data
 export OMP_NUM_THREADS=1
 echo "LAMMPS $(lmp -h | grep -m1 -o 'LAMMPS ([^)]*)'): particle-steps/s (N * steps / Loop time)"
 printf '%6s %6s %6s %12s %16s\n' state N ranks loop_s particle-steps/s
@@ -39,4 +40,4 @@ for S in A B; do
 done
 unset OMP_NUM_THREADS
 cd "$root"
-OMP_PROC_BIND=false "${COHDEM_BUILD:-$root/build}/apps/cohdem" bench --steps "$steps" --repeats "$repeats" --data "$peers/data"
+OMP_PROC_BIND=false "${COHDEM_BUILD:-$root/build}/apps/cohdem" bench --steps "$steps" --repeats "$repeats" --data "$work/data"

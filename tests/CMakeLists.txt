@@ -53,9 +53,8 @@ if(NOT COHDEM_CUDA)
   add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh
            $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
   set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" TIMEOUT 900)
-  add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>
-           ${PROJECT_SOURCE_DIR})
-  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" SKIP_RETURN_CODE 77
+  add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
+  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false"
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
   cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_host)

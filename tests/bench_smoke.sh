@@ -1,25 +1,33 @@
 #!/usr/bin/env bash
-# `cohdem bench` on the smallest peer state: a few steps, two timed blocks, one measured rate per
-# line, the scalar pair loop on request, and a bad repeat count refused with exit status 2.
-# Skipped (77) without the peer states.
-# usage: bench_smoke.sh COHDEM SOURCE_DIR
+# `cohdem bench` on the smallest peer state, with the states this build tree unpacked (no --data):
+# a few steps, two timed blocks, one measured rate per line, the scalar pair loop on request; a bad
+# repeat count, an unknown workload, a size without a state and a missing data folder are refused
+# with exit status 2 and a message naming the option.
+# usage: bench_smoke.sh COHDEM
 set -euo pipefail
 cohdem=$1
-data=$2/../shared/peers/lammps/data
-[ -f "$data/stateA_1400.data" ] || { echo "no peer states in $data: skipped"; exit 77; }
-out=$("$cohdem" --threads 1 bench --data "$data" --sizes 1400 --states A,B-cohesive --thread-counts 1 \
-      --steps 20 --repeats 2)
+out=$("$cohdem" --threads 1 bench --sizes 1400 --states A,B-cohesive --thread-counts 1 --steps 20 --repeats 2)
 echo "$out"
 echo "$out" | grep -q 'best of 2' || { echo "FAIL: no 'best of 2' in the header"; exit 1; }
 rows=$(echo "$out" | awk '$2 == 1400 && $3 == 1 && $5 > 0 && $6 > 0' | wc -l)
 [ "$rows" = 2 ] || { echo "FAIL: expected 2 measured rows, got $rows"; exit 1; }
-scalar=$("$cohdem" --threads 1 bench --data "$data" --sizes 1400 --states A --thread-counts 1 --steps 20 --scalar-pairs)
+scalar=$("$cohdem" --threads 1 bench --sizes 1400 --states A --thread-counts 1 --steps 20 --scalar-pairs)
 echo "$scalar" | grep -q 'pair loop scalar' || { echo "FAIL: --scalar-pairs did not choose the scalar loop"; exit 1; }
 [ "$(echo "$scalar" | awk '$2 == 1400 && $5 > 0' | wc -l)" = 1 ] || { echo "FAIL: no measured row with --scalar-pairs"; exit 1; }
-set +e
-"$cohdem" bench --data "$data" --repeats 0 > bad.log 2>&1
-rc=$?
-set -e
-[ $rc = 2 ] || { cat bad.log; echo "FAIL: --repeats 0 exited $rc, not 2"; exit 1; }
+refused() {  # expected-text args...: exit 2 and the text in the message
+  local text=$1 rc
+  shift
+  set +e
+  "$cohdem" bench "$@" > bad.log 2>&1
+  rc=$?
+  set -e
+  [ $rc = 2 ] || { cat bad.log; echo "FAIL: bench $* exited $rc, not 2"; exit 1; }
+  grep -q -- "$text" bad.log || { cat bad.log; echo "FAIL: bench $*: no '$text' in the message"; exit 1; }
+}
+refused "repeats" --repeats 0
+refused "unknown workload 'C'" --states C --sizes 1400
+refused "no peer state" --sizes 1234
+refused "no peer state" --data /nonexistent --sizes 1400
+refused "--sizes" --sizes 14x0
 rm -f bad.log
 echo "bench smoke: ok"

@@ -1,5 +1,6 @@
 #pragma once
-// The benchmark workloads: the peer states of ../shared/peers/lammps/data and their contact laws.
+// The benchmark workloads: the peer states of apps/bench/peers/lammps (unpacked into the build tree)
+// and their contact laws.
 #include <string>
 #include <vector>
 
@@ -9,11 +10,18 @@ namespace cohdem::app {
 
 std::vector<std::string> split(const std::string& comma_separated);
 
-// The peer data folder, found from the source tree or the working directory.
+// The peer data folder: the states CMake unpacked into this build tree.
 std::string default_data_dir();
 
-// "A": the peer model (SPEC material without adhesion, rolling as in the LAMMPS input);
-// "A-cohesive", "B-cohesive": SPEC's default material with mu_R/a = 0.005.
+// The data file of one workload ("A", "A-cohesive", "B-cohesive": state A or B) at N disks.
+std::string peer_state_file(const std::string& data_dir, const std::string& workload, int n);
+
+// What is wrong with a benchmark's lists or data folder, naming the option; "" when nothing is.
+std::string bench_input_problem(const std::string& data_dir, const std::string& workloads,
+                                const std::string& sizes, const std::string& thread_counts);
+
+// "A": the peer model (the model's material without adhesion, rolling as in the LAMMPS input);
+// "A-cohesive", "B-cohesive": the model's default material with mu_R/a = 0.005.
 ContactParams workload_params(const std::string& state);
 
 }  // namespace cohdem::app
