@@ -25,6 +25,10 @@ cohdem_add_test(test_neighbor_list SOURCES test_neighbor_list.cpp LIBS cohdem_ke
 cohdem_add_test(test_conservation SOURCES test_conservation.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_spatial_order SOURCES test_spatial_order.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_static_balance SOURCES test_static_balance.cpp LIBS cohdem_kernels)
+# The contact kernel against golden data of the law (tests/golden/make_contact_golden.py writes it).
+cohdem_add_test(test_contact_golden SOURCES test_contact_golden.cpp LIBS cohdem_kernels)
+target_compile_definitions(test_contact_golden PRIVATE
+                           COHDEM_CONTACT_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/contact_law.txt")
 
 # Bitwise determinism across thread counts: the same run with 1 and 2 threads, digests compared.
 add_executable(determinism_probe determinism_probe.cpp)
