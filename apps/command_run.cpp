@@ -41,6 +41,30 @@ std::string type_list(const Scene& s) {
   return out;
 }
 
+// The numerical aids of the relaxations and what they were measured to change (docs/ACCURACY.md),
+// so that a user sees the trade before a run.
+std::string aids_line(const Scene& s) {
+  const NumericsSpec& n = s.numerics;
+  std::string out;
+  if (n.local_damping <= 0.0) {
+    out = "none: Newton's equations with the model's law (the reference of docs/ACCURACY.md; for type 1 with "
+          "rolling resistance and type 2, relaxations can ring for thousands of T0)";
+  } else if (n.local_damping_settle_time > 0.0) {
+    out = fmt::format("local damping {} once the contacts have held for {} T0; measured at the shipped 0.3 and 5 T0 "
+                      "(docs/ACCURACY.md, N = 1400): Phi as the undamped dynamics, z within 0.004 but for type 1 "
+                      "without rolling resistance (0.041 +- 0.010 lower, z0 0.08 higher)",
+                      n.local_damping, n.local_damping_settle_time);
+  } else {
+    out = fmt::format("local damping {} from the start of each relaxation: measured to bias the states "
+                      "(docs/ACCURACY.md: Phi 0.014 to 0.05 below the undamped dynamics at the first state)",
+                      n.local_damping);
+  }
+  if (s.material.tangential_damping > 0.0 || s.material.rolling_damping > 0.0) {
+    out += "; optional dashpots on (not the model's law; Phi +0.005 +- 0.002 for type 1)";
+  }
+  return out;
+}
+
 void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   const ContactParams c = s.contact_params();
   fmt::print("scene {}: {} sample(s) of N = {} ({}; seeds {} to {}), Phi_I = {}\n", s.source, samples.size(),
@@ -65,6 +89,7 @@ void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   fmt::print("  numerics: dt = {:.4g} ({} sqrt(m_min/K_N); stability estimate {:.3g}), I_a = {}, skin {} a\n",
              s.time_step(), s.numerics.dt_fraction, stable_dt_fraction(s.material, s.grains),
              s.numerics.inertia_number, s.numerics.skin);
+  fmt::print("  aids: {}\n", aids_line(s));
   fmt::print("  output: {}/\n", s.output.directory);
 }
 
