@@ -10,8 +10,8 @@ setting, their states compared with those of the reference setting.
 one thread; a run that is complete says so and one that was interrupted resumes from its last
 saved state, so the whole study can be stopped and started again at will. `report` reads every
 run file independently of cohdem (h5py): Phi, z, z+, z-, z0 and x0 at the first compression state
-(mean and sample-to-sample standard deviation over the seeds), Phi(P*) along the program, and the
-wall time per sample.
+(mean and sample-to-sample standard deviation over the seeds), Phi(P*), B and G along the program,
+the consolidation fit where `cohdem analyze` stored one, and the wall time per sample.
 """
 import argparse
 import json
@@ -39,6 +39,8 @@ FAMILIES = {
     "type2_R": {"sample": {"type": "type2"}, "material": {"mu_R": 0.005}},
     "cohesionless": {"sample": {"type": "cohesionless"}, "material": {"F0": 0.0, "mu_R": 0.0},
                      "program": {"P_over_KN": 1e-5, "P_over_KN_max": 1.33e-3}},
+    "cohesionless_R": {"sample": {"type": "cohesionless"}, "material": {"F0": 0.0, "mu_R": 0.005},
+                       "program": {"P_over_KN": 1e-5, "P_over_KN_max": 1.33e-3}},
 }
 
 # Numerical settings, each a change of the shipped numerics (scenes/default.toml).
@@ -60,6 +62,9 @@ SETTINGS = {
     # Local damping only once the contact network has held for the settle time (in T0), no dashpots.
     "gated_1": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 1.0}}),
     "gated_5": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0}}),
+    # A weaker damping once the gate opens: the network may still close gaps while it rings down.
+    "gated_5_ld_0.1": merge(AIDS_OFF, {"numerics": {"local_damping": 0.1, "local_damping_settle_time": 5.0}}),
+    "gated_5_ld_0.03": merge(AIDS_OFF, {"numerics": {"local_damping": 0.03, "local_damping_settle_time": 5.0}}),
     "gated_5_dashpots": {"numerics": {"local_damping_settle_time": 5.0}},
     # The candidate default (gated_5) with one choice moved towards its limit.
     "gated_5_dt_0.05": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
@@ -76,9 +81,20 @@ SETTINGS = {
     # A light cell may ring instead of settling: a budget of 1000 T0 reports that soon.
     "gated_5_cell_mass_0.01": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0,
                                                             "cell_mass": 0.01}, "program": {"max_time": 1000.0}}),
+    # A light cell whose own mode is damped: M c stays 0.1 (F1/a) T0, so the strain-rate cap still
+    # binds at the start of a compression from rest (docs/ACCURACY.md, "Cell inertia").
+    "gated_5_cell_mass_0.01_damped": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3,
+                                                                   "local_damping_settle_time": 5.0,
+                                                                   "cell_mass": 0.01, "cell_damping": 10.0},
+                                                      "program": {"max_time": 1000.0}}),
+    "gated_5_cell_mass_0.001_damped": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3,
+                                                                    "local_damping_settle_time": 5.0,
+                                                                    "cell_mass": 0.001, "cell_damping": 100.0},
+                                                       "program": {"max_time": 1000.0}}),
     "gated_5_mc_1000": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 5.0},
                                         "sample": {"mc_sweeps": 1000}}),
     "gated_20": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 20.0}}),
+    "gated_50": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 50.0}}),
     # Every choice at its limit at once: no aid, half the time step, tolerances ten times tighter,
     # a check every 10 steps.
     "reference": merge(AIDS_OFF, {"numerics": {"dt_fraction": 0.05, "check_every": 10},
@@ -171,7 +187,11 @@ def state_measures(s, f0, a, pressure_unit):
     p = s.attrs["pressure"]
     zero = 1e-5 * max(f0, p * a)
     z = 2 * len(fn) / n
+    moduli = s["moduli"].attrs if "moduli" in s else None
+    stable = moduli is not None and bool(moduli["stable"])
     return {"P": p / pressure_unit, "phi": phi, "z": z, "z_plus": 2 * np.sum(fn > zero) / n,
+            "B": float(moduli["B"]) if stable else float("nan"),
+            "G": float(moduli["G"]) if stable else float("nan"),
             "z_minus": 2 * np.sum(fn < -zero) / n, "z_zero": 2 * np.sum(np.abs(fn) <= zero) / n,
             "x0": rattler_fraction(n, s["contacts/i"][:], s["contacts/j"][:], fn, zero),
             "equilibrated": bool(s.attrs["equilibrated"]), "stage_time": s.attrs["stage_time"],
@@ -189,8 +209,11 @@ def read_run(path):
         program = [state_measures(s, f0, a, unit) for s in states
                    if s.attrs["label"].startswith(("compression", "decompression"))]
         wall = float(sum(s.attrs["wall_seconds"] for s in states))
+        # The consolidation fit, where `cohdem analyze` stored one (scripts/accuracy_study.sh).
+        fit = {k: float(f["analysis"].attrs[k]) for k in ("lambda", "phi_M", "alpha", "P0")} \
+            if "analysis" in f and "lambda" in f["analysis"].attrs else None
     seed = int(path.rsplit("_s", 1)[1].split(".")[0])
-    return {"program": program, "wall": wall, "seed": seed}
+    return {"program": program, "wall": wall, "seed": seed, "fit": fit}
 
 
 def collect(out):
@@ -225,7 +248,9 @@ def command_report(args):
             row[k] = float(v.mean())
             row[k + "_std"] = float(v.std(ddof=1)) if len(v) > 1 else float("nan")
         row["per_seed"] = {str(s["seed"]): {k: s["program"][0][k] for k in keys} for s in samples}
-        row["curves"] = {str(s["seed"]): [(p["P"], p["phi"]) for p in s["program"]] for s in samples}
+        row["curves"] = {str(s["seed"]): [(p["P"], p["phi"], p["B"], p["G"]) for p in s["program"]]
+                         for s in samples}
+        row["fits"] = {str(s["seed"]): s["fit"] for s in samples if s["fit"]}
         rows.append(row)
     print(f"{'study':<10} {'family':<13} {'setting':<17} {'n':>2} {'eq':>3} {'Phi':>15} {'z':>13} "
           f"{'z+':>6} {'z-':>6} {'z0':>6} {'x0':>6} {'T_first':>8} {'wall_s':>8}")
