@@ -32,6 +32,7 @@ run --n 1400 --seeds 1 2 3 --families cohesionless --settings gated_5_cell_mass_
 # The default protocol whole on 5 seeds, for the consolidation fit.
 run --n 1400 --seeds 1 2 3 4 5 --families type2_R --settings shipped --program full
 run --n 1400 --seeds 1 2 3 --families type2_R --settings gated_20 --program full
+run --n 1400 --seeds 1 2 --families type2_R --settings gated_50 --program full
 # Type 1 and cohesionless along the program, against the undamped dynamics.
 run --n 200 --seeds 1 2 3 --families cohesionless,type1 --settings gated_5,pure --program full
 
