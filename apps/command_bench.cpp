@@ -22,9 +22,7 @@ namespace cohdem::app {
 namespace {
 
 int run_child(const BenchOptions& o) {
-  const std::string file = peer_state_file(o.data_dir.empty() ? default_data_dir() : o.data_dir, o.child_state,
-                                            o.child_n);
-  const PeerState peer = read_lammps_data(file);
+  const PeerState peer = read_lammps_data(peer_state_file(o.data_dir, o.child_state, o.child_n));
   const ContactParams params = workload_params(o.child_state);
   DemCore core(params, NeighborSettings{params.f0 > 0 ? params.d0 : 0.0, 0.1, 1.0});
   // Stored along a Hilbert curve, as the engine stores the samples it prepares (LAMMPS likewise
@@ -60,8 +58,7 @@ int run_child(const BenchOptions& o) {
 
 int bench_command(const BenchOptions& o, const std::string& self) {
   if (o.child) return run_child(o);
-  const std::string problem =
-      bench_input_problem(o.data_dir.empty() ? default_data_dir() : o.data_dir, o.states, o.sizes, o.threads);
+  const std::string problem = bench_input_problem(o.data_dir, o.states, o.sizes, o.threads);
   if (!problem.empty()) {
     fmt::print(stderr, "cohdem bench: {}\n", problem);
     return 2;
@@ -77,7 +74,7 @@ int bench_command(const BenchOptions& o, const std::string& self) {
       for (const std::string& th : split(o.threads)) {
         std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
                                       self, th, n, state, o.steps, o.repeats, o.local_damping);
-        if (!o.data_dir.empty()) cmd += fmt::format(" --data '{}'", o.data_dir);
+        cmd += fmt::format(" --data '{}'", o.data_dir);
         if (o.scalar_pairs) cmd += " --scalar-pairs";
         FILE* pipe = popen(cmd.c_str(), "r");
         if (!pipe) throw std::runtime_error("cannot start " + cmd);

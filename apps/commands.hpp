@@ -53,7 +53,7 @@ int analyze_command(const AnalyzeOptionsCli& options);
 int plot_command(const std::vector<std::string>& files, const std::string& directory);
 
 struct BenchOptions {
-  std::string data_dir;       // LAMMPS data files of the peer states (default: the build tree's)
+  std::string data_dir;       // LAMMPS data files of the peer states (main.cpp: the build tree's by default)
   std::string sizes = "1400,5600,10976";
   std::string states = "A,A-cohesive,B-cohesive";
   std::string threads = "1,2";

@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "bench/workloads.hpp"
 #include "commands.hpp"
 
 #if defined(_OPENMP)
@@ -114,7 +115,9 @@ int main(int argc, char** argv) {
 
   BenchOptions bench;
   auto* bench_cmd = app.add_subcommand("bench", "throughput of the step kernels (particle-steps per second)");
-  bench_cmd->add_option("--data", bench.data_dir, "folder of the LAMMPS peer states (stateA_N.data, stateB_N.data)");
+  bench.data_dir = default_data_dir();
+  bench_cmd->add_option("--data", bench.data_dir, "folder of the LAMMPS peer states (stateA_N.data, stateB_N.data)")
+      ->capture_default_str();
   bench_cmd->add_option("--sizes", bench.sizes, "comma-separated N");
   bench_cmd->add_option("--states", bench.states, "comma-separated workloads: A, A-cohesive, B-cohesive");
   bench_cmd->add_option("--thread-counts", bench.threads, "comma-separated thread counts");

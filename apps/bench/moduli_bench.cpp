@@ -22,7 +22,6 @@ double max_rss_mib() {
 }  // namespace
 
 int moduli_bench(const BenchOptions& o) {
-  const std::string dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
   const ContactParams params = workload_params("A");
   fmt::print("cohdem bench --moduli: dense peer states A (cohesionless, mu_R = 0.01 a), no geometric terms\n");
   fmt::print("{:>6} {:>7} {:>8} {:>7} {:>10} {:>10} {:>9} {:>8} {:>8} {:>11} {:>11} {:>11} {:>11}\n", "N", "bonds",
@@ -30,7 +29,7 @@ int moduli_bench(const BenchOptions& o) {
              "max_rss_MiB", "B", "G");
   for (const std::string& size : split(o.moduli_sizes)) {
     const int n = std::stoi(size);
-    const SystemState st = with_contacts(peer_state_a(dir, n), params);
+    const SystemState st = with_contacts(peer_state_a(o.data_dir, n), params);
     const auto t0 = std::chrono::steady_clock::now();
     const ElasticNetwork net = elastic_network(st, params, 0.0);
     const double network_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -23,14 +23,13 @@ double since(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 int render_bench(const BenchOptions& o) {
-  const std::string dir = o.data_dir.empty() ? default_data_dir() : o.data_dir;
   const ContactParams params = workload_params("A");
   fmt::print("cohdem bench --render: force networks of the dense peer states A, width {} px, 8x multisampling\n",
              o.render_width);
   fmt::print("{:>6} {:>7} {:>11} {:>10} {:>9} {:>9} {:>8} {:>10}\n", "N", "pairs", "image", "picture_s", "render_s",
              "png_s", "total_s", "primitives");
   for (const std::string& size : split(o.render_sizes)) {
-    const SystemState st = with_contacts(peer_state_a(dir, std::stoi(size)), params);
+    const SystemState st = with_contacts(peer_state_a(o.data_dir, std::stoi(size)), params);
     render::NetworkStyle style;
     style.width_px = o.render_width;
     style.title = "bench";
