@@ -18,7 +18,12 @@ if(${peer_archive} IS_NEWER_THAN ${peer_stamp})
 endif()
 target_compile_definitions(cohdem PRIVATE COHDEM_PEER_DATA_DIR="${COHDEM_PEER_DATA_DIR}")
 if(NOT COHDEM_CUDA)
-  target_link_libraries(cohdem PRIVATE cohdem_host)
+  # The observers of a scene, wired into the sample runner: also linked by the tests that run
+  # whole samples.
+  add_library(cohdem_observers STATIC state_observers.cpp)
+  target_link_libraries(cohdem_observers PUBLIC cohdem_protocol PRIVATE cohdem_elastic cohdem_analysis cohdem_pictures)
+  target_compile_options(cohdem_observers PRIVATE ${COHDEM_WARNINGS})
+  target_link_libraries(cohdem PRIVATE cohdem_host cohdem_observers)
   target_compile_definitions(cohdem PRIVATE COHDEM_WITH_HOST)
 endif()
 target_compile_options(cohdem PRIVATE ${COHDEM_WARNINGS})

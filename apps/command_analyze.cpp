@@ -8,8 +8,8 @@
 #include <exception>
 
 #include "commands.hpp"
-#include "host/run_analysis.hpp"
-#include "host/statistics.hpp"
+#include "host/analysis/run_analysis.hpp"
+#include "host/state/statistics.hpp"
 
 namespace cohdem::app {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
-#include "host/run_file.hpp"
+#include "host/io/run_file.hpp"
 
 namespace cohdem::app {
 namespace {

@@ -5,8 +5,8 @@
 #include <exception>
 
 #include "commands.hpp"
-#include "host/run_file.hpp"
-#include "host/state_moduli.hpp"
+#include "host/io/run_file.hpp"
+#include "host/elastic/state_moduli.hpp"
 
 namespace cohdem::app {
 namespace {

@@ -5,7 +5,7 @@
 #include <exception>
 
 #include "commands.hpp"
-#include "host/state_picture.hpp"
+#include "host/pictures/state_picture.hpp"
 
 namespace cohdem::app {
 

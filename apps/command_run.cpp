@@ -12,11 +12,12 @@
 #include <utility>
 
 #include "commands.hpp"
-#include "host/campaign.hpp"
-#include "host/finite_watchdog.hpp"
-#include "host/run_file.hpp"
-#include "host/sample_run.hpp"
-#include "host/scene.hpp"
+#include "state_observers.hpp"
+#include "host/protocol/campaign.hpp"
+#include "host/state/finite_watchdog.hpp"
+#include "host/io/run_file.hpp"
+#include "host/protocol/sample_run.hpp"
+#include "host/scene/scene.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -146,6 +147,7 @@ int run_command(const RunOptions& options) {
       clock.done = done_before + dynamic_stages(id.type, saved);
       SampleCallbacks cb;
       cb.progress_seconds = scene.output.progress_seconds;
+      cb.observers = scene_observers(scene);
       cb.progress = [&](const StageProgress& p) {
         std::string what = p.clusters >= 0 ? fmt::format("{} clusters", p.clusters)
                                            : fmt::format("{} = {:.4g}", scene.pressure_name(),
@@ -176,11 +178,16 @@ int run_command(const RunOptions& options) {
         std::fflush(stdout);
       };
       const SampleOutcome out = run_sample(scene, id, cb);
-      if (stages_run > 0)
+      if (stages_run > 0) {
+        double total = out.preparation_seconds + out.program_seconds + out.output_seconds;
+        std::string observers;
+        for (const auto& [what, seconds] : out.observer_seconds) {
+          total += seconds;
+          observers += fmt::format(", {} {:.1f} s", what, seconds);
+        }
         fmt::print("{}: wall time {:.1f} s: preparation {:.1f} s, loading program {:.1f} s, output {:.1f} s{}\n", name,
-                   out.preparation_seconds + out.program_seconds + out.output_seconds + out.moduli_seconds,
-                   out.preparation_seconds, out.program_seconds, out.output_seconds,
-                   scene.program.moduli ? fmt::format(", moduli {:.1f} s", out.moduli_seconds) : "");
+                   total, out.preparation_seconds, out.program_seconds, out.output_seconds, observers);
+      }
       if (out.complete) {
         fmt::print("{}: {}complete, {} states\n", path, stages_run == 0 ? "already " : "", out.states);
       } else if (out.failed) {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "host/consolidation_fit.hpp"
+#include "host/analysis/consolidation_fit.hpp"
 
 namespace cohdem::app {
 

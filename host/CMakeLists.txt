@@ -1,35 +1,20 @@
-# Host layer: stress control, equilibrium, programs, scenes, HDF5 output (later: stiffness
-# matrix with CHOLMOD/Eigen, analysis with FFTW).
-add_library(cohdem_host STATIC
-  cell_control.cpp
-  equilibrium.cpp
-  random_sample.cpp
-  preparation.cpp
-  loading_program.cpp
-  sample_run.cpp
-  campaign.cpp
-  run_file.cpp
-  run_file_moduli.cpp
-  elastic_network.cpp
-  rattlers.cpp
-  state_analysis.cpp
-  density_field.cpp
-  consolidation_fit.cpp
-  consolidation_joint_fit.cpp
-  consolidation_profile.cpp
-  run_file_analysis.cpp
-  run_analysis.cpp
-  stiffness_matrix.cpp
-  cholmod_solver.cpp
-  moduli.cpp
-  state_moduli.cpp
-  state_picture.cpp
-  simulation.cpp
-  finite_watchdog.cpp
-  scene.cpp
-)
-target_link_libraries(cohdem_host PUBLIC cohdem_kernels cohdem_render cohdem::hdf5 tomlplusplus::tomlplusplus
-  Eigen3::Eigen cohdem::cholmod PkgConfig::FFTW3 fmt::fmt)
-target_compile_options(cohdem_host PRIVATE ${COHDEM_WARNINGS})
-# The plot script is run from the source tree.
-target_compile_definitions(cohdem_host PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The host layer, one library per folder, each over the ones below it (docs/ARCHITECTURE.md,
+# "Layers"; tests/include_layers.py checks that no #include crosses the allowed direction):
+#
+#   scene, state            over kernels
+#   dynamics, io            over scene and state
+#   protocol                over dynamics and io
+#   elastic                 over scene and state (CHOLMOD, Eigen)
+#   analysis                over io (FFTW)
+#   pictures                over elastic, io and render (OSMesa)
+#
+# Third-party libraries are linked PRIVATE where no header of the layer shows them, so that
+# dynamics and protocol link without CHOLMOD, FFTW or OSMesa.
+foreach(layer scene state dynamics io protocol elastic analysis pictures)
+  add_subdirectory(${layer})
+endforeach()
+
+# Every layer, for the program and the tests.
+add_library(cohdem_host INTERFACE)
+target_link_libraries(cohdem_host INTERFACE cohdem_scene cohdem_state cohdem_dynamics cohdem_io cohdem_protocol
+                      cohdem_elastic cohdem_analysis cohdem_pictures)

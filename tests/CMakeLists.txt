@@ -43,15 +43,15 @@ add_test(NAME determinism_same_digest COMMAND ${CMAKE_COMMAND} -E compare_files 
 set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "determinism_t1;determinism_t2")
 
 if(NOT COHDEM_CUDA)
-  cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host)
+  cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host cohdem::hdf5)
   # Host-layer tests.
   cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_host)
   cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_host)
   cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_host)
   cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_host)
-  cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host)
+  cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host cohdem_observers)
   cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)
-  cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host)
+  cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host cohdem::hdf5)
 
   # The default scene, shortened, through the command-line program.
   add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh

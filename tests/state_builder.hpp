@@ -3,7 +3,7 @@
 #include <array>
 #include <vector>
 
-#include "host/system_state.hpp"
+#include "host/state/system_state.hpp"
 #include "kernels/contact_law.hpp"
 
 namespace cohdem::test {

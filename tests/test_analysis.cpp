@@ -10,14 +10,14 @@
 #include <filesystem>
 #include <random>
 
-#include "host/analysis_file.hpp"
-#include "host/consolidation_fit.hpp"
-#include "host/consolidation_profile.hpp"
-#include "host/density_field.hpp"
-#include "host/random_sample.hpp"
-#include "host/run_file.hpp"
-#include "host/run_file_hdf5.hpp"
-#include "host/state_analysis.hpp"
+#include "host/analysis/analysis_file.hpp"
+#include "host/analysis/consolidation_fit.hpp"
+#include "host/analysis/consolidation_profile.hpp"
+#include "host/analysis/density_field.hpp"
+#include "host/protocol/random_sample.hpp"
+#include "host/io/run_file.hpp"
+#include "host/io/run_file_hdf5.hpp"
+#include "host/analysis/state_analysis.hpp"
 #include "kernels/contact_law.hpp"
 #include "state_builder.hpp"
 

@@ -2,7 +2,7 @@
 // open once the counts have held for the settle time, closed again by any change.
 #include <gtest/gtest.h>
 
-#include "host/damping_gate.hpp"
+#include "host/dynamics/damping_gate.hpp"
 
 namespace cohdem {
 namespace {

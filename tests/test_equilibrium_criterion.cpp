@@ -6,13 +6,13 @@
 #include <cmath>
 
 #include "disk_setup.hpp"
-#include "host/equilibrium.hpp"
+#include "host/dynamics/equilibrium.hpp"
 
 namespace cohdem::test {
 namespace {
 
 EquilibriumCriterion fixed_cell_criterion(const ContactParams& p) {
-  return EquilibriumCriterion(EquilibriumSpec{}, p.f0, 0.0, 1.0, /*stress_controlled=*/false);
+  return EquilibriumCriterion(EquilibriumSpec{}, /*f1=*/p.f0, 0.0, 1.0, /*stress_controlled=*/false);
 }
 
 // Two unit disks pressed 100 times the force tolerance past their equilibrium overlap, separating

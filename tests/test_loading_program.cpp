@@ -8,11 +8,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "host/campaign.hpp"
-#include "host/loading_program.hpp"
-#include "host/preparation.hpp"
-#include "host/run_file.hpp"
-#include "host/sample_run.hpp"
+#include "host/protocol/campaign.hpp"
+#include "host/protocol/loading_program.hpp"
+#include "host/state/state_summary.hpp"
+#include "host/protocol/preparation.hpp"
+#include "host/io/run_file.hpp"
+#include "host/protocol/sample_run.hpp"
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
@@ -32,11 +33,11 @@ TEST(Plan, DefaultProgramHas25StepsUpAndTheSameDown) {
   int up = 0, down = 0;
   for (int k = first + 1; k < int(plan.size()); ++k) {
     const double ratio = plan[k].pressure / plan[k - 1].pressure;
-    if (plan[k].branch == "compression") {
+    if (plan[k].branch == Branch::compression) {
       ++up;
       EXPECT_NEAR(ratio, std::pow(10.0, 0.125), 1e-12);
     } else {
-      ASSERT_EQ(plan[k].branch, "decompression");
+      ASSERT_EQ(plan[k].branch, Branch::decompression);
       ++down;
       EXPECT_NEAR(ratio, std::pow(10.0, -0.125), 1e-12);
       EXPECT_DOUBLE_EQ(plan[k].pressure, plan[2 * (first + up) - k].pressure);  // the same steps reversed

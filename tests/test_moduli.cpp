@@ -8,11 +8,12 @@
 #include <filesystem>
 #include <random>
 
-#include "host/moduli.hpp"
-#include "host/run_file.hpp"
-#include "host/sample_run.hpp"
-#include "host/state_moduli.hpp"
-#include "host/state_picture.hpp"
+#include "apps/state_observers.hpp"
+#include "host/elastic/moduli.hpp"
+#include "host/io/run_file.hpp"
+#include "host/protocol/sample_run.hpp"
+#include "host/elastic/state_moduli.hpp"
+#include "host/pictures/state_picture.hpp"
 #include "host_setup.hpp"
 #include "kernels/pair_forces.hpp"
 #include "kernels/snapshot.hpp"
@@ -331,7 +332,9 @@ class EquilibratedPacking : public ::testing::Test {
         "[program]\nP_over_KN = 1e-4\nP_over_KN_max = 1e-4\nmoduli = true\n[output]\nprogress_seconds = 1e9\nrender = true\nrender_width = 200\n");
     s.output.directory = dir.string();
     const SampleId id{SampleType::cohesionless, 1};
-    const SampleOutcome out = run_sample(s, id, {});
+    SampleCallbacks wired;
+    wired.observers = scene_observers(s);  // as `cohdem run` wires them: moduli and pictures
+    const SampleOutcome out = run_sample(s, id, wired);
     ASSERT_TRUE(out.complete) << out.message;
     const std::string path = sample_file(s, id);
     const int last = RunFile::state_count(path) - 1;
@@ -366,7 +369,7 @@ Scene* EquilibratedPacking::scene_ = nullptr;
 TEST_F(EquilibratedPacking, ReussBelowTheModulusBelowVoigt) {
   ASSERT_TRUE(record_->equilibrated);
   // The scene's zero-force tolerance, as the program used it.
-  const ElasticNetwork net = elastic_network(record_->state, *params_, zero_force(*scene_, record_->state.pressure));
+  const ElasticNetwork net = elastic_network(record_->state, *params_, scene_->zero_force(record_->state.pressure));
   const ModuliResult r = compute_moduli(net, {});
   ASSERT_TRUE(r.stable) << r.failed_dof;
   EXPECT_GT(r.rattlers, 0);  // a random packing has some

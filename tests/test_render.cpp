@@ -6,9 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "host/state_picture.hpp"
+#include "host/pictures/state_picture.hpp"
 #include "render/gl_renderer.hpp"
-#include "render/network_picture.hpp"
+#include "host/pictures/network_picture.hpp"
 #include "render/png_writer.hpp"
 #include "state_builder.hpp"
 

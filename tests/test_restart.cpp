@@ -5,7 +5,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "host/run_file.hpp"
+#include "host/io/run_file.hpp"
 #include "host_setup.hpp"
 
 namespace cohdem::test {

@@ -11,10 +11,10 @@
 #include <limits>
 #include <string>
 
-#include "host/finite_watchdog.hpp"
-#include "host/preparation.hpp"
-#include "host/run_file.hpp"
-#include "host/sample_run.hpp"
+#include "host/state/finite_watchdog.hpp"
+#include "host/protocol/preparation.hpp"
+#include "host/io/run_file.hpp"
+#include "host/protocol/sample_run.hpp"
 #include "disk_setup.hpp"
 #include "host_setup.hpp"
 

@@ -1,6 +1,6 @@
 // Run file: bitwise round trip, refusal to overwrite, clear errors on bad input, and survival of
 // a SIGKILL at a random moment of an append.
-#include "host/run_file.hpp"
+#include "host/io/run_file.hpp"
 
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -20,7 +20,7 @@
 #include <random>
 #include <thread>
 
-#include "host/finite_watchdog.hpp"
+#include "host/state/finite_watchdog.hpp"
 
 namespace cohdem {
 namespace {

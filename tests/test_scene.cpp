@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "host/scene.hpp"
+#include "host/scene/scene.hpp"
 
 namespace cohdem {
 namespace {

@@ -10,7 +10,7 @@
 #include <cmath>
 
 #include "disk_setup.hpp"
-#include "host/scene.hpp"
+#include "host/scene/scene.hpp"
 
 namespace cohdem::test {
 namespace {

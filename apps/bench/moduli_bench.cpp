@@ -8,7 +8,7 @@
 #include "bench/peer_states.hpp"
 #include "bench/workloads.hpp"
 #include "commands.hpp"
-#include "host/moduli.hpp"
+#include "host/elastic/moduli.hpp"
 
 namespace cohdem::app {
 namespace {

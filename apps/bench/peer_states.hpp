@@ -3,7 +3,7 @@
 #include <string>
 
 #include "bench/lammps_data.hpp"
-#include "host/system_state.hpp"
+#include "host/state/system_state.hpp"
 #include "kernels/contact_law.hpp"
 
 namespace cohdem::app {

@@ -10,7 +10,7 @@
 #include "bench/workloads.hpp"
 #include "commands.hpp"
 #include "render/gl_renderer.hpp"
-#include "render/network_picture.hpp"
+#include "host/pictures/network_picture.hpp"
 #include "render/png_writer.hpp"
 
 namespace cohdem::app {

@@ -1,0 +1,161 @@
+#include "host/dynamics/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+
+#include "host/state/finite_watchdog.hpp"
+
+namespace cohdem {
+namespace {
+
+NeighborSettings neighbor_settings(const Scene& scene) {
+  NeighborSettings n;
+  n.range = scene.material.f0 > 0.0 ? scene.material.d0 : 0.0;
+  n.skin = scene.numerics.skin * scene.grains.d_max;
+  n.d_max = scene.grains.d_max;
+  return n;
+}
+
+}  // namespace
+
+EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool stress_controlled) {
+  return EquilibriumCriterion(scene.equilibrium, scene.force_scale(pressure), pressure, scene.grains.d_max,
+                              stress_controlled);
+}
+
+CellControlSettings stress_control_for(const Scene& scene, double pressure) {
+  CellControlSettings s;
+  s.mode = CellControlSettings::Mode::stress;
+  s.pressure = pressure;
+  Scene at_p = scene;
+  at_p.program.pressure = pressure;
+  const double t0 = at_p.inertial_time();
+  // Mass unit of the cell: (F1 / a) T0^2, so that a stress error of order F1 / a changes the
+  // strain rate by order 1 / T0 in a time T0, whatever P and N (docs/NUMERICS.md).
+  s.mass = scene.numerics.cell_mass * scene.force_scale(pressure) / scene.grains.d_max * t0 * t0;
+  s.max_strain_rate = scene.numerics.inertia_number / t0;
+  s.damping = scene.numerics.cell_damping / t0;
+  return s;
+}
+
+Simulation::Simulation(const Scene& scene, const SystemState& state, bool has_forces)
+    : core_(scene.contact_params(), neighbor_settings(scene)),
+      control_(CellControlSettings{}),
+      cell_(state.cell),
+      pressure_(state.pressure),
+      time_(state.time),
+      dt_(scene.time_step()),
+      step_(state.step),
+      timeseries_every_(scene.output.timeseries_every) {
+  check_finite_start(state);  // finite_watchdog.hpp: nothing non-finite reaches the kernels
+  copy_to_device(state.particles, core_.particles());
+  for (double d : state.particles.diameter) grain_area_ += M_PI * d * d / 4.0;
+  if (has_forces) {
+    core_.set_contacts(state.contacts);
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b) stress_[a][b] = state.stress[a][b];
+  } else {
+    totals_ = core_.evaluate(periodic_cell_of(cell_));
+    update_stress();
+    check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // finite_watchdog.hpp
+  }
+}
+
+void Simulation::set_cell_control(const CellControlSettings& settings) {
+  control_ = CellControl(settings);
+  if (settings.mode == CellControlSettings::Mode::stress) pressure_ = settings.pressure;
+}
+
+void Simulation::update_stress() {
+  const double area = cell_.length[0] * cell_.length[1];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) stress_[a][b] = totals_.virial[a][b] / area;
+}
+
+const StepTotals& Simulation::step() {
+  PeriodicCell mid, after;
+  control_.begin_step(cell_, stress_, dt_, mid, after);
+  totals_ = core_.step(dt_, mid, after);
+  update_stress();
+  control_.end_step(cell_, stress_, dt_);
+  ++step_;
+  time_ += dt_;
+  check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // before anything is recorded
+  if (step_ % timeseries_every_ == 0) record_row();
+  return totals_;
+}
+
+void Simulation::record_row() {
+  rows_.push_back({time_, cell_.length[0], cell_.length[1], stress_[0][0], stress_[1][1],
+                   totals_.kinetic_translation + totals_.kinetic_rotation, totals_.max_force,
+                   totals_.max_torque, coordination()});
+}
+
+std::vector<TimeSeriesRow> Simulation::take_timeseries() {
+  std::vector<TimeSeriesRow> out;
+  out.swap(rows_);
+  return out;
+}
+
+double Simulation::solid_fraction() const { return grain_area_ / (cell_.length[0] * cell_.length[1]); }
+
+double Simulation::coordination() const { return 2.0 * totals_.interacting / std::max(1, size()); }
+
+RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
+                              const std::function<void(const Progress&)>& on_progress,
+                              double progress_seconds) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto last_report = start;
+  RelaxResult r;
+  const double t_start = time_;
+  const long long max_steps = (long long)std::ceil(max_time / dt_);
+  for (long long k = 0; k < max_steps; ++k) {
+    step();
+    ++r.steps;
+    if (step_ % check_every == 0) {
+      core_.set_local_damping(gate_.update(time_, totals_.touching, totals_.interacting));
+      r.last_check = check(criterion);
+      if (r.last_check.converged()) {
+        r.equilibrated = true;
+        break;
+      }
+    }
+    if (on_progress && (k & 255) == 0) {
+      const auto now = clock::now();
+      if (std::chrono::duration<double>(now - last_report).count() >= progress_seconds) {
+        last_report = now;
+        const double wall = std::chrono::duration<double>(now - start).count();
+        const double eta = wall / double(k + 1) * double(max_steps - k - 1);
+        const EquilibriumCheck c = check(criterion);
+        on_progress({time_, 0.5 * (stress_[0][0] + stress_[1][1]), solid_fraction(),
+                     c.kinetic_per_grain, c.max_force, wall, eta});
+      }
+    }
+  }
+  if (!r.equilibrated) r.last_check = check(criterion);
+  r.simulated_time = time_ - t_start;
+  r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
+  return r;
+}
+
+EquilibriumCheck Simulation::check(const EquilibriumCriterion& criterion) const {
+  return criterion.check(totals_, core_.static_balance(), cell_.length[0] * cell_.length[1], size());
+}
+
+SystemState Simulation::snapshot() const {
+  SystemState s;
+  s.particles = copy_to_host(core_.particles());
+  s.contacts = copy_to_host(core_.contacts());
+  s.cell = cell_;
+  s.time = time_;
+  s.step = step_;
+  s.pressure = pressure_;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) s.stress[a][b] = stress_[a][b];
+  return s;
+}
+
+}  // namespace cohdem

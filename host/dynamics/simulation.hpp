@@ -1,0 +1,95 @@
+#pragma once
+// One sample in time: the kernels' particle system plus the cell and its control, advanced step
+// by step; "run until equilibrium or the time budget is spent".
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "host/dynamics/cell_control.hpp"
+#include "host/dynamics/damping_gate.hpp"
+#include "host/dynamics/equilibrium.hpp"
+#include "kernels/dem_core.hpp"
+#include "host/scene/scene.hpp"
+#include "host/state/state_record.hpp"
+#include "host/state/system_state.hpp"
+
+namespace cohdem {
+
+struct RelaxResult {
+  bool equilibrated = false;
+  EquilibriumCheck last_check;
+  double simulated_time = 0.0;  // spent in this call
+  long long steps = 0;
+  double wall_seconds = 0.0;
+};
+
+// Called every `progress_seconds` of wall time during a relaxation.
+struct Progress {
+  double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall, eta_wall;
+};
+
+class Simulation {
+ public:
+  // `state` holds particles (and, on restart, forces, contacts and stress). With
+  // `has_forces` false the forces at the initial configuration are computed first.
+  Simulation(const Scene& scene, const SystemState& state, bool has_forces);
+
+  void set_cell_control(const CellControlSettings& settings);
+  // Local damping of the grains' motion (kernels/integrator.hpp), for relaxations only. With
+  // `settle_time` > 0 it acts only once the contact counts have held for that long, within a
+  // small band (damping_gate.hpp), checked at each equilibrium check of relax().
+  void set_local_damping(double lambda, double settle_time = 0.0) {
+    gate_ = DampingGate(lambda, settle_time, size());
+    core_.set_local_damping(gate_.initial());
+  }
+  const CellControl& cell_control() const { return control_; }
+
+  // Advances one time step.
+  const StepTotals& step();
+
+  // Runs until the equilibrium criterion holds (checked every `check_every` steps of the global
+  // step count) or `max_time` of simulated time is spent.
+  RelaxResult relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
+                    const std::function<void(const Progress&)>& on_progress = nullptr,
+                    double progress_seconds = 5.0);
+
+  // The criterion at the current configuration (static forces, kinetic energy of the last step).
+  EquilibriumCheck check(const EquilibriumCriterion& criterion) const;
+
+  SystemState snapshot() const;  // copies particles and contacts to the host
+  const StepTotals& totals() const { return totals_; }
+  const double (&stress() const)[2][2] { return stress_; }
+  double time() const { return time_; }
+  long long step_count() const { return step_; }
+  double dt() const { return dt_; }
+  double solid_fraction() const;
+  double coordination() const;  // z = 2 N_c / N over interacting pairs
+  int size() const { return core_.particles().size(); }
+  const CellState& cell() const { return cell_; }
+
+  // Time-series rows recorded every `timeseries_every` steps since the last take.
+  std::vector<TimeSeriesRow> take_timeseries();
+
+ private:
+  void update_stress();
+  void record_row();
+
+  DemCore core_;
+  DampingGate gate_;
+  CellControl control_;
+  CellState cell_;
+  StepTotals totals_;
+  double stress_[2][2] = {{0, 0}, {0, 0}};
+  double pressure_ = 0.0;
+  double time_ = 0.0, dt_ = 0.0, grain_area_ = 0.0;
+  long long step_ = 0;
+  int timeseries_every_ = 1000;
+  std::vector<TimeSeriesRow> rows_;
+};
+
+// The equilibrium criterion of a scene at pressure P.
+EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool stress_controlled);
+// Stress control of a scene at pressure P (cap from I_a, mass from cell_mass).
+CellControlSettings stress_control_for(const Scene& scene, double pressure);
+
+}  // namespace cohdem

@@ -1,0 +1,226 @@
+#pragma once
+// HDF5 C API helpers of the run file (host/run_file.cpp only): an RAII handle, error context,
+// typed attributes and 1D datasets. Every failure becomes a std::runtime_error naming the file.
+#include <hdf5.h>
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "host/state/moduli_result.hpp"
+
+namespace cohdem::run_file_detail {
+
+[[noreturn]] inline void fail(const std::string& path, const std::string& what) {
+  throw std::runtime_error(path + ": " + what);
+}
+
+// HDF5's own printing is off: its message reaches the user through our exception instead.
+inline void init_hdf5() {
+  static const bool once = [] {
+    H5open();
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    return true;
+  }();
+  (void)once;
+}
+
+// The most specific entry of HDF5's error stack (e.g. "truncated file: eof = ..."), for context.
+inline std::string hdf5_detail() {
+  std::string detail;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
+           [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+             if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+             return 0;
+           },
+           &detail);
+  return detail.empty() ? std::string() : " (" + detail + ")";
+}
+
+// Owns one HDF5 identifier and closes it with the matching H5?close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(Handle&& o) noexcept : id_(std::exchange(o.id_, H5I_INVALID_HID)), closer_(o.closer_) {}
+  Handle& operator=(Handle&&) = delete;
+  ~Handle() { close(); }
+  operator hid_t() const { return id_; }
+  // Explicit close whose result matters (the file, before it is fsynced).
+  herr_t close() { return id_ >= 0 ? closer_(std::exchange(id_, H5I_INVALID_HID)) : 0; }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+// Error context: every failure names the file and what was being done.
+struct Io {
+  std::string path;
+
+  Handle check(hid_t id, Handle::Closer closer, const std::string& what) const {
+    if (id < 0) fail(path, what + hdf5_detail());
+    return Handle(id, closer);
+  }
+  void check(herr_t rc, const std::string& what) const {
+    if (rc < 0) fail(path, what + hdf5_detail());
+  }
+  [[noreturn]] void corrupt(const std::string& what) const {
+    fail(path, "truncated or corrupt HDF5 file: " + what + hdf5_detail());
+  }
+};
+
+template <class T> struct Types;
+template <> struct Types<double> {
+  static hid_t file() { return H5T_IEEE_F64LE; }
+  static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+};
+template <> struct Types<int> {
+  static hid_t file() { return H5T_STD_I32LE; }
+  static hid_t mem() { return H5T_NATIVE_INT; }
+};
+template <> struct Types<long long> {
+  static hid_t file() { return H5T_STD_I64LE; }
+  static hid_t mem() { return H5T_NATIVE_LLONG; }
+};
+template <> struct Types<unsigned char> {
+  static hid_t file() { return H5T_STD_U8LE; }
+  static hid_t mem() { return H5T_NATIVE_UCHAR; }
+};
+
+inline Handle space(const Io& io, const std::vector<hsize_t>& dims) {
+  if (dims.empty()) return io.check(H5Screate(H5S_SCALAR), H5Sclose, "creating a dataspace");
+  return io.check(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose,
+                  "creating a dataspace");
+}
+
+inline Handle string_type(const Io& io) {
+  Handle t = io.check(H5Tcopy(H5T_C_S1), H5Tclose, "creating a string type");
+  io.check(H5Tset_size(t, H5T_VARIABLE), "creating a string type");
+  io.check(H5Tset_cset(t, H5T_CSET_UTF8), "creating a string type");
+  return t;
+}
+
+inline Handle open_group(const Io& io, hid_t parent, const std::string& name) {
+  if (H5Lexists(parent, name.c_str(), H5P_DEFAULT) <= 0) io.corrupt("missing group '" + name + "'");
+  return io.check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
+}
+
+inline Handle create_group(const Io& io, hid_t parent, const std::string& name) {
+  return io.check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+                  H5Gclose, "creating group " + name);
+}
+
+// --- attributes -------------------------------------------------------------------------
+
+template <class T>
+void write_attr(const Io& io, hid_t obj, const char* name, const T* data,
+                const std::vector<hsize_t>& dims = {}) {
+  Handle s = space(io, dims);
+  Handle a = io.check(H5Acreate2(obj, name, Types<T>::file(), s, H5P_DEFAULT, H5P_DEFAULT),
+                      H5Aclose, std::string("creating attribute ") + name);
+  io.check(H5Awrite(a, Types<T>::mem(), data), std::string("writing attribute ") + name);
+}
+
+inline void write_attr(const Io& io, hid_t obj, const char* name, const std::string& value) {
+  Handle t = string_type(io), s = space(io, {});
+  Handle a = io.check(H5Acreate2(obj, name, t, s, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                      std::string("creating attribute ") + name);
+  const char* p = value.c_str();
+  io.check(H5Awrite(a, t, &p), std::string("writing attribute ") + name);
+}
+
+inline Handle open_attr(const Io& io, hid_t obj, const char* name, hssize_t count) {
+  if (H5Aexists(obj, name) <= 0) io.corrupt(std::string("missing attribute '") + name + "'");
+  Handle a = io.check(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose,
+                      std::string("opening attribute ") + name);
+  Handle s = io.check(H5Aget_space(a), H5Sclose, std::string("reading attribute ") + name);
+  if (H5Sget_simple_extent_npoints(s) != count)
+    io.corrupt(std::string("attribute '") + name + "' has the wrong size");
+  return a;
+}
+
+template <class T>
+void read_attr(const Io& io, hid_t obj, const char* name, T* out, hssize_t count = 1) {
+  Handle a = open_attr(io, obj, name, count);
+  if (H5Aread(a, Types<T>::mem(), out) < 0) io.corrupt(std::string("reading attribute ") + name);
+}
+
+template <class T>
+T read_attr(const Io& io, hid_t obj, const char* name) {
+  T value{};
+  read_attr(io, obj, name, &value);
+  return value;
+}
+
+inline std::string read_string_attr(const Io& io, hid_t obj, const char* name) {
+  Handle a = open_attr(io, obj, name, 1);
+  Handle ft = io.check(H5Aget_type(a), H5Tclose, std::string("reading attribute ") + name);
+  if (H5Tget_class(ft) != H5T_STRING) io.corrupt(std::string("attribute '") + name + "' is not a string");
+  if (H5Tis_variable_str(ft) > 0) {
+    Handle t = string_type(io);
+    char* p = nullptr;
+    if (H5Aread(a, t, &p) < 0) io.corrupt(std::string("reading attribute ") + name);
+    std::string value = p ? p : "";
+    H5free_memory(p);
+    return value;
+  }
+  // Fixed-length strings too, in case another tool rewrote the file.
+  std::string value(H5Tget_size(ft), '\0');
+  Handle t = io.check(H5Tcopy(ft), H5Tclose, "copying a string type");
+  if (H5Aread(a, t, value.data()) < 0) io.corrupt(std::string("reading attribute ") + name);
+  return value.substr(0, value.find('\0'));
+}
+
+// --- datasets -----------------------------------------------------------------------------
+
+template <class T>
+void write_array(const Io& io, hid_t group, const char* name, const std::vector<T>& v) {
+  Handle s = space(io, {hsize_t(v.size())});
+  Handle d = io.check(H5Dcreate2(group, name, Types<T>::file(), s, H5P_DEFAULT, H5P_DEFAULT,
+                                 H5P_DEFAULT),
+                      H5Dclose, std::string("creating dataset ") + name);
+  // Zero-length arrays are a valid empty dataset; HDF5 wants no buffer for them.
+  if (!v.empty())
+    io.check(H5Dwrite(d, Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+             std::string("writing dataset ") + name);
+}
+
+inline hsize_t length_of(const Io& io, hid_t dataset, const std::string& name) {
+  Handle s = io.check(H5Dget_space(dataset), H5Sclose, "reading dataset " + name);
+  hsize_t n = 0;
+  if (H5Sget_simple_extent_ndims(s) != 1 || H5Sget_simple_extent_dims(s, &n, nullptr) < 0)
+    io.corrupt("dataset '" + name + "' is not one-dimensional");
+  return n;
+}
+
+template <class T>
+std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
+  if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) io.corrupt("missing dataset '" + name + "'");
+  Handle d = io.check(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
+  std::vector<T> v(length_of(io, d, name));
+  if (!v.empty() && H5Dread(d, Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    io.corrupt("reading dataset '" + name + "'");
+  return v;
+}
+
+// --- shared by the parts of the run file (run_file.cpp) --------------------------------------
+
+// "00042": the name of state 42's group under /states.
+std::string state_name(int index);
+// Opens `path` after checking that it is a cohdem run file of this build's format version.
+Handle open_run(const Io& io, unsigned flags);
+int count_states(const Io& io, hid_t file);
+// The group of state `index`; throws std::out_of_range, with the valid range, on a bad index.
+Handle open_state(const Io& io, hid_t file, int index);
+// Writes `moduli` as the moduli group of the state group `state` (replacing an earlier one).
+void write_moduli_group(const Io& io, hid_t state, const ModuliResult& moduli);
+// Applies `edit` to a copy of the file and renames the copy over it (crash-safe: a failure or a
+// crash leaves the original intact). `what` names the operation in the error; a bad state index
+// (std::out_of_range) is rethrown as it is.
+void rewrite_safely(const std::string& path, const std::string& what,
+                    const std::function<void(const Io&, hid_t)>& edit);
+
+}  // namespace cohdem::run_file_detail

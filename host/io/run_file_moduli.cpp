@@ -1,0 +1,94 @@
+// The moduli group of a state in the run file (docs/FILE_FORMAT.md): /states/NNNNN/moduli.
+#include <stdexcept>
+
+#include "host/io/run_file.hpp"
+#include "host/io/run_file_hdf5.hpp"
+
+namespace cohdem {
+
+using namespace run_file_detail;
+
+namespace {
+
+constexpr const char* kGroup = "moduli";
+
+using Scalar = double ModuliResult::*;
+constexpr std::pair<const char*, Scalar> kScalars[] = {
+    {"C11", &ModuliResult::c11},         {"C22", &ModuliResult::c22},
+    {"C12", &ModuliResult::c12},         {"B", &ModuliResult::bulk},
+    {"G", &ModuliResult::shear},         {"B_voigt", &ModuliResult::bulk_voigt},
+    {"G_voigt", &ModuliResult::shear_voigt}, {"B_reuss", &ModuliResult::bulk_reuss},
+    {"Z2", &ModuliResult::z2},           {"energy_fraction_95", &ModuliResult::energy_fraction_95},
+    {"smallest_pivot_ratio", &ModuliResult::smallest_pivot_ratio},
+    {"assembly_seconds", &ModuliResult::assembly_seconds},
+    {"factorization_seconds", &ModuliResult::factorization_seconds},
+    {"solve_seconds", &ModuliResult::solve_seconds}};
+
+using Flag = bool ModuliResult::*;
+constexpr std::pair<const char*, Flag> kFlags[] = {
+    {"stable", &ModuliResult::stable}, {"elastic", &ModuliResult::elastic}, {"geometric", &ModuliResult::geometric}};
+
+using Count = int ModuliResult::*;
+constexpr std::pair<const char*, Count> kCounts[] = {
+    {"failed_column", &ModuliResult::failed_column}, {"bonds", &ModuliResult::bonds},
+    {"rattlers", &ModuliResult::rattlers}, {"dofs", &ModuliResult::dofs}};
+
+using Increments = std::vector<double> ModuliResult::*;
+constexpr std::pair<const char*, Increments> kIncrements[] = {
+    {"dF_N", &ModuliResult::dfn}, {"dF_T", &ModuliResult::dft},
+    {"dGamma", &ModuliResult::dgamma}, {"energy", &ModuliResult::energy}};
+
+}  // namespace
+
+void run_file_detail::write_moduli_group(const Io& io, hid_t state, const ModuliResult& m) {
+  if (H5Lexists(state, kGroup, H5P_DEFAULT) > 0) io.check(H5Ldelete(state, kGroup, H5P_DEFAULT), "replacing moduli");
+  Handle g = create_group(io, state, kGroup);
+  for (const auto& [name, member] : kScalars) write_attr(io, g, name, &(m.*member));
+  for (const auto& [name, member] : kFlags) {
+    const int value = m.*member;
+    write_attr(io, g, name, &value);
+  }
+  for (const auto& [name, member] : kCounts) write_attr(io, g, name, &(m.*member));
+  write_attr(io, g, "failed_dof", m.failed_dof);
+  write_attr(io, g, "compliance", &m.compliance[0][0], {2, 2});
+  const double memory = double(m.factor_memory);
+  write_attr(io, g, "factor_memory_bytes", &memory);
+  write_array(io, g, "threshold_pairs", m.threshold_pairs);
+  write_array(io, g, "pairs", m.pairs);
+  for (const auto& [name, member] : kIncrements) write_array(io, g, name, m.*member);
+}
+
+void RunFile::write_moduli(const std::string& path, const std::vector<std::pair<int, ModuliResult>>& moduli) {
+  rewrite_safely(path, "writing moduli", [&](const Io& io, hid_t file) {
+    for (const auto& [index, m] : moduli) write_moduli_group(io, open_state(io, file, index), m);
+  });
+}
+
+bool RunFile::has_moduli(const std::string& path, int index) {
+  const Io io{path};
+  Handle file = open_run(io, H5F_ACC_RDONLY);
+  Handle state = open_state(io, file, index);
+  return H5Lexists(state, kGroup, H5P_DEFAULT) > 0;
+}
+
+ModuliResult RunFile::read_moduli(const std::string& path, int index) {
+  const Io io{path};
+  Handle file = open_run(io, H5F_ACC_RDONLY);
+  Handle state = open_state(io, file, index);
+  if (H5Lexists(state, kGroup, H5P_DEFAULT) <= 0)
+    fail(path, "state " + std::to_string(index) + " has no moduli (run `cohdem moduli` on it)");
+  Handle g = open_group(io, state, kGroup);
+  ModuliResult m;
+  for (const auto& [name, member] : kScalars) m.*member = read_attr<double>(io, g, name);
+  for (const auto& [name, member] : kFlags) m.*member = read_attr<int>(io, g, name) != 0;
+  for (const auto& [name, member] : kCounts) m.*member = read_attr<int>(io, g, name);
+  m.failed_dof = read_string_attr(io, g, "failed_dof");
+  read_attr(io, g, "compliance", &m.compliance[0][0], 4);
+  m.factor_memory = std::size_t(read_attr<double>(io, g, "factor_memory_bytes"));
+  m.threshold_pairs = read_array<int>(io, g, "threshold_pairs");
+  m.pairs = read_array<int>(io, g, "pairs");
+  for (const auto& [name, member] : kIncrements) m.*member = read_array<double>(io, g, name);
+  return m;
+}
+
+}  // namespace cohdem

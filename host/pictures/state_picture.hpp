@@ -1,0 +1,32 @@
+#pragma once
+// Pictures of saved states under their scene (MODEL.md section 8), written as PNG with the state's
+// P*, Phi and N in the text metadata: shared by `cohdem render` and the loading programs.
+#include <string>
+
+#include "host/io/run_file.hpp"
+#include "host/scene/scene.hpp"
+#include "host/pictures/network_picture.hpp"
+
+namespace cohdem {
+
+enum class PictureKind { network, displacements, increments };
+
+struct PictureRequest {
+  PictureKind kind = PictureKind::network;
+  render::NetworkStyle style;  // zero_force and title are filled in when left at their defaults
+  int samples = 8;             // multisampling
+};
+
+// Renders state `index` of the run file (with the next state for displacements, the stored
+// moduli for increments) and writes `png`. Returns the seconds spent rendering (without file
+// I/O). Throws std::runtime_error / std::out_of_range naming the problem.
+double write_state_picture(const std::string& run_file, const Scene& scene, int index, PictureRequest request,
+                           const std::string& png);
+// The same for a state already in memory: `record` is state `index` of `run_file`.
+double write_state_picture(const std::string& run_file, const Scene& scene, int index, const StateRecord& record,
+                           PictureRequest request, const std::string& png);
+
+// The picture of state `index` in a sequence: OUT.png (or RUN.h5) -> OUT_00012.png (RUN_00012.png).
+std::string numbered_picture(const std::string& path, int index);
+
+}  // namespace cohdem

@@ -1,0 +1,226 @@
+#include "host/protocol/sample_run.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "host/state/finite_watchdog.hpp"
+#include "host/protocol/preparation.hpp"
+#include "host/io/run_file.hpp"
+#include "host/dynamics/simulation.hpp"
+#include "host/state/state_summary.hpp"
+#include "kernels/neighbor_list.hpp"
+
+namespace cohdem {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+StateRecord make_record(const Scene& scene, const Stage& stage, int index, SystemState state) {
+  StateRecord r;
+  r.label = stage.label;
+  r.branch = stage.branch;
+  r.stage = index;
+  r.summary = summarize(state, scene.zero_force(state.pressure));
+  r.state = std::move(state);
+  return r;
+}
+
+// Fixed cell, Maxwell velocities, until every disk belongs to one cluster (checked every T0/2).
+StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemState start, std::uint64_t seed,
+                      const std::function<void(StageProgress&)>& report, double progress_seconds,
+                      std::vector<TimeSeriesRow>& rows) {
+  const auto t0 = Clock::now();
+  const double v_star = std::sqrt(scene.material.f0 * scene.material.d0 / scene.grains.mass_max);
+  maxwell_velocities(start.particles, scene.sample.v0 * v_star, seed);
+  Simulation sim(scene, start, /*has_forces=*/false);
+  const double unit = scene.inertial_time();
+  const long long chunk = std::max<long long>(1, (long long)std::ceil(0.5 * unit / sim.dt()));
+  const double budget = scene.sample.aggregation_time * unit;
+  const double t_start = sim.time();
+  int clusters = cluster_count(sim.size(), sim.snapshot().contacts);
+  auto last = Clock::now();
+  while (clusters > 1 && sim.time() - t_start < budget) {
+    for (long long k = 0; k < chunk; ++k) sim.step();
+    clusters = cluster_count(sim.size(), sim.snapshot().contacts);
+    if (report && seconds_since(last) >= progress_seconds) {
+      last = Clock::now();
+      StageProgress p;
+      p.time = (sim.time() - t_start) / unit;
+      p.phi = sim.solid_fraction();
+      p.kinetic_per_grain = (sim.totals().kinetic_translation + sim.totals().kinetic_rotation) / sim.size();
+      p.max_force = sim.totals().max_force;
+      p.clusters = clusters;
+      p.elapsed = seconds_since(t0);
+      p.eta = p.elapsed / std::max(1e-12, sim.time() - t_start) * (budget - (sim.time() - t_start));
+      report(p);
+    }
+  }
+  StateRecord r = make_record(scene, stage, index, sim.snapshot());
+  r.equilibrated = clusters == 1;
+  r.stage_time = sim.time() - t_start;
+  r.wall_seconds = seconds_since(t0);
+  rows = sim.take_timeseries();
+  return r;
+}
+
+StateRecord relax(const Scene& scene, const Stage& stage, int index, const SystemState& start, bool has_forces,
+                  const std::function<void(StageProgress&)>& report, double progress_seconds,
+                  std::vector<TimeSeriesRow>& rows) {
+  SystemState s = start;
+  s.pressure = stage.pressure;
+  Simulation sim(scene, s, has_forces);
+  sim.set_cell_control(stress_control_for(scene, stage.pressure));
+  const double unit = scene.inertial_time_at(stage.pressure);
+  sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * unit);
+  const double t_start = sim.time();
+  const RelaxResult res = sim.relax(
+      criterion_for(scene, stage.pressure, true), scene.program.max_time * unit, scene.numerics.check_every,
+      [&](const Progress& pr) {
+        if (!report) return;
+        StageProgress p;
+        p.time = (pr.time - t_start) / unit;
+        p.pressure = pr.pressure;
+        p.phi = pr.phi;
+        p.kinetic_per_grain = pr.kinetic_per_grain;
+        p.max_force = pr.max_force;
+        p.elapsed = pr.elapsed_wall;
+        p.eta = pr.eta_wall;
+        report(p);
+      },
+      progress_seconds);
+  StateRecord r = make_record(scene, stage, index, sim.snapshot());
+  const EquilibriumCheck& c = res.last_check;
+  r.equilibrated = res.equilibrated;
+  r.criteria = {c.force, c.moment, c.stress, c.kinetic};
+  r.measures = {c.max_force, c.max_moment, c.stress_error, c.kinetic_per_grain, c.max_dashpot_force,
+                c.max_dashpot_moment};
+  r.stage_time = res.simulated_time;
+  r.wall_seconds = res.wall_seconds;
+  rows = sim.take_timeseries();
+  return r;
+}
+
+}  // namespace
+
+std::string sample_file(const Scene& scene, const SampleId& id) {
+  return (std::filesystem::path(scene.output.directory) /
+          fmt::format("{}_s{}.h5", sample_type_name(id.type), id.seed))
+      .string();
+}
+
+SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCallbacks& cb) {
+  const std::vector<Stage> plan = sample_plan(scene, id.type);
+  const std::string path = sample_file(scene, id);
+  SampleOutcome out;
+  for (const auto& o : cb.observers) out.observer_seconds.emplace_back(o->name(), 0.0);
+  // Runs observer q's step f and adds its wall time.
+  const auto observe = [&](size_t q, const auto& f) {
+    const auto start = Clock::now();
+    f(*cb.observers[q]);
+    out.observer_seconds[q].second += seconds_since(start);
+  };
+  SystemState state;
+  int next = 0;
+  bool file_exists = std::filesystem::exists(path);
+  if (file_exists) {
+    if (RunFile::scene_text(path) != scene.text)
+      throw std::runtime_error(path + " was written by another scene; choose another output.directory");
+    out.states = RunFile::state_count(path);
+    if (out.states > 0) {
+      StateRecord last = RunFile::read_state(path, out.states - 1);
+      if (last.stage < 0 || last.stage >= int(plan.size()) || last.stage != out.states - 1)
+        throw std::runtime_error(fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
+                                             "does not have at that place",
+                                             path, out.states - 1, last.stage, plan.size()));
+      if (!last.equilibrated && plan[last.stage].kind != Stage::Kind::fluid && scene.program.stop_on_failure) {
+        out.failed = true;
+        out.message = fmt::format("stopped at state {} ({}), which missed its goal; raise the budget in a new "
+                                  "scene or set program.on_failure = \"continue\"",
+                                  last.stage, last.label);
+        return out;
+      }
+      next = last.stage + 1;
+      state = std::move(last.state);
+    }
+  }
+  for (int k = next; k < int(plan.size()); ++k) {
+    const Stage& stage = plan[k];
+    const auto report = [&](StageProgress& p) {
+      p.stage = k;
+      p.stages = int(plan.size());
+      p.info = &stage;
+      if (cb.progress) cb.progress(p);
+    };
+    // The state after the fluid has no forces yet; every later one carries them.
+    const bool has_forces = k >= 2;
+    std::vector<TimeSeriesRow> rows;
+    StateRecord rec;
+    try {
+      switch (stage.kind) {
+        case Stage::Kind::fluid: {
+          const auto t0 = Clock::now();
+          rec = make_record(scene, stage, k,
+                            hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed,
+                                            scene.sample.mc_sweeps));
+          rec.equilibrated = true;
+          rec.wall_seconds = seconds_since(t0);
+          break;
+        }
+        case Stage::Kind::aggregate:
+          rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, rows);
+          break;
+        case Stage::Kind::relax:
+          rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, rows);
+          break;
+      }
+    } catch (const NumericalFailure& e) {
+      // Nothing of this stage is written: the states saved before it stay as they are.
+      throw NumericalFailure(fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
+                                         "keeps its {} earlier state(s)", path, k, stage.label, e.what(), k));
+    } catch (const CellTooSmall& e) {
+      // The scene check of N assumes no disk packing beyond 0.9069; large overlaps (P near K_N)
+      // pack denser, and the cell of a small sample then shrinks below the neighbor cutoff.
+      throw SceneError(fmt::format("{}: state {} ({}): sample.N = {} is too small for this run: {}; allowed: a "
+                                   "larger sample.N; nothing of this state was saved",
+                                   path, k, stage.label, scene.sample.n, e.what()));
+    }
+    (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
+    const SavedState saved{scene, path, k, stage, rec};
+    StateAttachments attached;
+    for (size_t q = 0; q < cb.observers.size(); ++q)
+      observe(q, [&](StateObserver& o) { o.before_save(saved, attached); });
+    const auto written = Clock::now();
+    if (!file_exists) {  // created with its first state: a sample refused at its start leaves no file
+      std::filesystem::create_directories(scene.output.directory);
+      RunFile::create(path, scene.text);
+      file_exists = true;
+    }
+    // The state and what the observers attached to it: one rewrite.
+    RunFile::append(path, rec, rows, attached.moduli ? &*attached.moduli : nullptr);
+    out.output_seconds += seconds_since(written);
+    for (size_t q = 0; q < cb.observers.size(); ++q) observe(q, [&](StateObserver& o) { o.after_save(saved); });
+    out.states = k + 1;
+    if (cb.stage_done) cb.stage_done(stage, rec);
+    if (!rec.equilibrated && scene.program.stop_on_failure) {
+      out.failed = true;
+      out.message = fmt::format("state {} ({}) missed its goal within its budget", k, stage.label);
+      return out;
+    }
+    state = std::move(rec.state);
+  }
+  out.complete = true;
+  for (size_t q = 0; q < cb.observers.size(); ++q)
+    observe(q, [&](StateObserver& o) {
+      const std::string failed = o.sample_complete(scene, path);
+      if (!failed.empty()) out.message += (out.message.empty() ? "" : "; ") + failed;
+    });
+  return out;
+}
+
+}  // namespace cohdem
