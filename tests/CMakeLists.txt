@@ -43,12 +43,20 @@ add_test(NAME determinism_same_digest COMMAND ${CMAKE_COMMAND} -E compare_files 
 set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "determinism_t1;determinism_t2")
 
 if(NOT COHDEM_CUDA)
-  cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host cohdem::hdf5)
+  # Each host test links the lowest layer that holds what it tests: that it links at all shows
+  # the layer needs nothing above it (dynamics and protocol link without CHOLMOD, FFTW, OSMesa).
+  # The include direction and the libraries' link closures are checked from the sources, and
+  # the check is shown to catch each kind of crossing.
+  add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+           ${PROJECT_SOURCE_DIR})
+  add_test(NAME include_layers_catches COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_fails.sh
+           ${PROJECT_SOURCE_DIR})
+  cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_io cohdem::hdf5)
   # Host-layer tests.
-  cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_host)
-  cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_host)
-  cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_host)
-  cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_host)
+  cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_protocol)
+  cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
+  cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_dynamics)
+  cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_protocol)
   cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host cohdem_observers)
   cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)
   cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host cohdem::hdf5)
@@ -60,9 +68,9 @@ if(NOT COHDEM_CUDA)
   add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
   set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false"
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
-  cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_host)
-  cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_host)
+  cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_scene)
+  cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
+  cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)
   add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
            ${PROJECT_SOURCE_DIR})
   # Stability at the extremes (docs/ACCURACY.md): the fast cells of scripts/extremes.sh, each of
@@ -73,7 +81,7 @@ if(NOT COHDEM_CUDA)
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
   # Short preparations and programs: minutes, so run once, with 2 threads.
   add_executable(test_loading_program test_loading_program.cpp)
-  target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_host)
+  target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_protocol)
   target_compile_options(test_loading_program PRIVATE ${COHDEM_WARNINGS})
   target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME test_loading_program COMMAND test_loading_program)
