@@ -24,7 +24,7 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitNotEquilibrated = 3;
-constexpr int kExitNumericalFailure = 4;  // a NaN or an infinity in the dynamics (host/finite_watchdog.hpp)
+constexpr int kExitNumericalFailure = 4;  // a NaN or an infinity in the dynamics (host/state/finite_watchdog.hpp)
 
 // "force, kinetic": the criteria of MODEL.md section 5 that did not hold at the end of the budget.
 std::string unmet_criteria(const EquilibriumFlags& c) {

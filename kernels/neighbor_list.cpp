@@ -93,7 +93,7 @@ struct BinGrid {
 
 // Bin of reduced coordinate s among n. A NaN or a value outside [0, 1) lands in an edge bin
 // instead of indexing outside the grid (int(NaN) is undefined): a broken position must reach the
-// finite watchdog (host/finite_watchdog.hpp), not crash the build.
+// finite watchdog (host/state/finite_watchdog.hpp), not crash the build.
 KOKKOS_INLINE_FUNCTION int bin_index(double s, int n) {
   const double x = s * n;
   return x > 0.0 ? (x < double(n) ? int(x) : n - 1) : 0;

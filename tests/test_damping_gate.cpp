@@ -1,4 +1,4 @@
-// The gate of local damping (host/damping_gate.hpp): closed while contacts are made or lost,
+// The gate of local damping (host/dynamics/damping_gate.hpp): closed while contacts are made or lost,
 // open once the counts have held for the settle time, closed again by any change.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// How a run stops when it cannot go on: the finite-value watchdog (host/finite_watchdog.hpp)
+// How a run stops when it cannot go on: the finite-value watchdog (host/state/finite_watchdog.hpp)
 // stops it at the first NaN, naming the step, the quantity and the disk; an input the run cannot
 // use is a SceneError naming the key. Either way the failed state is not saved and the states
 // saved before stay intact.

@@ -1,6 +1,6 @@
 #pragma once
 // The moduli of a saved state under its scene's material: the glue between the run file, the
-// scene and host/moduli.hpp, shared by `cohdem moduli` and the loading programs.
+// scene and host/elastic/moduli.hpp, shared by `cohdem moduli` and the loading programs.
 #include "host/elastic/moduli.hpp"
 #include "host/scene/scene.hpp"
 

@@ -1,5 +1,6 @@
 #pragma once
-// HDF5 C API helpers of the run file (host/run_file.cpp only): an RAII handle, error context,
+// HDF5 C API helpers of the files io/ writes (run file, campaign summary) and of the analysis
+// records analysis/ stores in the run file: an RAII handle, error context,
 // typed attributes and 1D datasets. Every failure becomes a std::runtime_error naming the file.
 #include <hdf5.h>
 

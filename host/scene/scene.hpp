@@ -81,7 +81,7 @@ struct NumericsSpec {
   // equilibrium, never of the type-2 aggregation; 0: Newton's equations unchanged throughout.
   double local_damping = 0.3;
   // [numerics] local_damping_settle_time >= 0, units of T0: local damping acts only once no
-  // contact has been made or lost for this long (host/damping_gate.hpp); 0: from the start.
+  // contact has been made or lost for this long (host/dynamics/damping_gate.hpp); 0: from the start.
   // The defaults reach the states of Newton's equations (docs/ACCURACY.md).
   double local_damping_settle_time = 5.0;
 };

@@ -1,6 +1,6 @@
 #pragma once
 // The elastic moduli of one state and the force increments of its elastic response, as
-// computed (host/moduli.hpp) and stored with the state in the run file.
+// computed (host/elastic/moduli.hpp) and stored with the state in the run file.
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
