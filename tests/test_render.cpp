@@ -43,8 +43,8 @@ int run_length(const Image& im, int col, int row, int reach, bool (*is)(const st
   return n;
 }
 
-render::NetworkStyle style_of(int width) {
-  render::NetworkStyle s;
+pictures::NetworkStyle style_of(int width) {
+  pictures::NetworkStyle s;
   s.width_px = width;
   s.zero_force = 1e-9;
   s.title = "test";
@@ -55,7 +55,7 @@ TEST(Render, CompressiveRedTensileGreenThickerForTheLargerForce) {
   // Three disks in a row: 0-1 compressive (F_N = 2), 1-2 tensile (F_N = -1).
   const SystemState st = small_state(10, {{{0.2, 0.5, 1.0}}, {{0.3, 0.5, 1.0}}, {{0.4, 0.5, 1.0}}},
                                      {{0, 1, 2.0}, {1, 2, -1.0}});
-  const Picture p = render::force_network(st, style_of(400));
+  const Picture p = pictures::force_network(st, style_of(400));
   const Image im = render::render_picture(p);
   const auto [x01, y01] = pixel_of(p, 2.5, 5.0);
   const auto [x12, y12] = pixel_of(p, 3.5, 5.0);
@@ -71,7 +71,7 @@ TEST(Render, CompressiveRedTensileGreenThickerForTheLargerForce) {
 
 TEST(Render, AContactAcrossThePeriodicBoundaryAppearsAtBothSides) {
   const SystemState st = small_state(10, {{{0.03, 0.5, 1.0}}, {{0.97, 0.5, 1.0}}}, {{0, 1, 1.0}});
-  const Picture p = render::force_network(st, style_of(400));
+  const Picture p = pictures::force_network(st, style_of(400));
   const Image im = render::render_picture(p);
   const auto [xl, yl] = pixel_of(p, 0.1, 5.0);   // inside the left edge
   const auto [xr, yr] = pixel_of(p, 9.9, 5.0);   // inside the right edge
@@ -83,7 +83,7 @@ TEST(Render, AContactAcrossThePeriodicBoundaryAppearsAtBothSides) {
 
 TEST(Render, AnEmptyStateRendersItsCellOnly) {
   const SystemState st = small_state(5, {}, {});
-  const Picture p = render::force_network(st, style_of(200));
+  const Picture p = pictures::force_network(st, style_of(200));
   const Image im = render::render_picture(p);
   ASSERT_EQ(im.width, 200);
   const auto [x, y] = pixel_of(p, 2.5, 2.5);
@@ -100,7 +100,7 @@ TEST(Render, ASizeOfZeroIsRefusedWithTheReason) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not positive"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(render::force_network(small_state(5, {}, {}), style_of(0)), std::invalid_argument);
+  EXPECT_THROW(pictures::force_network(small_state(5, {}, {}), style_of(0)), std::invalid_argument);
 }
 
 class RenderFiles : public ::testing::Test {
@@ -173,9 +173,9 @@ TEST(Render, GoldenImageOfASmallFixedState) {
   disks.push_back({{0.02, 0.5, 0.5}});
   disks.push_back({{0.98, 0.5, 0.5}});
   pairs.emplace_back(12, 13, 2.0);  // across the boundary
-  render::NetworkStyle style = style_of(256);
+  pictures::NetworkStyle style = style_of(256);
   style.title = "golden";
-  const Image im = render::render_picture(render::force_network(small_state(6, disks, pairs), style));
+  const Image im = render::render_picture(pictures::force_network(small_state(6, disks, pairs), style));
   const std::string golden = COHDEM_TEST_DATA "/golden_network.png";
   if (std::getenv("COHDEM_UPDATE_GOLDEN")) render::write_png(golden, im, {});
   const Image ref = render::read_png(golden);

@@ -30,12 +30,12 @@ int render_bench(const BenchOptions& o) {
              "png_s", "total_s", "primitives");
   for (const std::string& size : split(o.render_sizes)) {
     const SystemState st = with_contacts(peer_state_a(o.data_dir, std::stoi(size)), params);
-    render::NetworkStyle style;
+    pictures::NetworkStyle style;
     style.width_px = o.render_width;
     style.title = "bench";
-    render::render_picture(render::force_network(st, style));  // warm-up: context and shaders
+    render::render_picture(pictures::force_network(st, style));  // warm-up: context and shaders
     auto t0 = std::chrono::steady_clock::now();
-    const render::Picture picture = render::force_network(st, style);
+    const render::Picture picture = pictures::force_network(st, style);
     const double picture_s = since(t0);
     t0 = std::chrono::steady_clock::now();
     const render::Image image = render::render_picture(picture);

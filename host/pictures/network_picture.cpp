@@ -10,7 +10,10 @@
 #include "kernels/periodic_cell.hpp"
 #include "render/text.hpp"
 
-namespace cohdem::render {
+namespace cohdem::pictures {
+
+// The picture description of render/ (render/picture.hpp).
+using namespace render;
 namespace {
 
 const Color kCompressive{0.84f, 0.10f, 0.11f, 1};
@@ -251,4 +254,4 @@ Picture force_increments(const SystemState& st, const ModuliResult& m, const Net
   return p;
 }
 
-}  // namespace cohdem::render
+}  // namespace cohdem::pictures

@@ -8,7 +8,7 @@
 #include "host/state/system_state.hpp"
 #include "render/picture.hpp"
 
-namespace cohdem::render {
+namespace cohdem::pictures {
 
 struct NetworkStyle {
   int width_px = 1600;        // image width; the height follows the cell, plus the legend band
@@ -21,14 +21,14 @@ struct NetworkStyle {
   std::string title;          // first legend line
 };
 
-Picture force_network(const SystemState& state, const NetworkStyle& style);
+render::Picture force_network(const SystemState& state, const NetworkStyle& style);
 
 // Arrows from each disk's position in `from` to its position in `to` (magnified), over the
 // disks of `from`; the contacts of `from` that are open in `to` in grey.
-Picture displacement_field(const SystemState& from, const SystemState& to, const NetworkStyle& style);
+render::Picture displacement_field(const SystemState& from, const SystemState& to, const NetworkStyle& style);
 
 // The force increments of the elastic response to a pressure increment, only the contacts
 // carrying 95% of its energy: red where the compression grows, green where it decreases.
-Picture force_increments(const SystemState& state, const ModuliResult& moduli, const NetworkStyle& style);
+render::Picture force_increments(const SystemState& state, const ModuliResult& moduli, const NetworkStyle& style);
 
-}  // namespace cohdem::render
+}  // namespace cohdem::pictures

@@ -25,7 +25,7 @@ double write_state_picture(const std::string& run_file, const Scene& scene, int 
 
 double write_state_picture(const std::string& run_file, const Scene& scene, int index, const StateRecord& r,
                            PictureRequest request, const std::string& png) {
-  render::NetworkStyle& style = request.style;
+  pictures::NetworkStyle& style = request.style;
   if (style.zero_force == 0) style.zero_force = scene.zero_force(r.state.pressure);
   const double p_star = scene.reduced_pressure(r.state.pressure);
   if (style.title.empty())
@@ -36,18 +36,18 @@ double write_state_picture(const std::string& run_file, const Scene& scene, int 
   render::Picture picture;
   switch (request.kind) {
     case PictureKind::network:
-      picture = render::force_network(r.state, style);
+      picture = pictures::force_network(r.state, style);
       break;
     case PictureKind::displacements: {
       const int n = RunFile::state_count(run_file);
       if (index + 1 >= n)
         throw std::out_of_range(fmt::format("{}: state {} is the last one: no next state to show displacements to",
                                             run_file, index));
-      picture = render::displacement_field(r.state, RunFile::read_state(run_file, index + 1).state, style);
+      picture = pictures::displacement_field(r.state, RunFile::read_state(run_file, index + 1).state, style);
       break;
     }
     case PictureKind::increments:
-      picture = render::force_increments(r.state, RunFile::read_moduli(run_file, index), style);
+      picture = pictures::force_increments(r.state, RunFile::read_moduli(run_file, index), style);
       break;
   }
   render::RenderOptions options;

@@ -13,7 +13,7 @@ enum class PictureKind { network, displacements, increments };
 
 struct PictureRequest {
   PictureKind kind = PictureKind::network;
-  render::NetworkStyle style;  // zero_force and title are filled in when left at their defaults
+  pictures::NetworkStyle style;  // zero_force and title are filled in when left at their defaults
   int samples = 8;             // multisampling
 };
 
