@@ -21,7 +21,6 @@ class CellControl {
  public:
   explicit CellControl(const CellControlSettings& settings) : settings_(settings) {}
   const CellControlSettings& settings() const { return settings_; }
-  void set_pressure(double p) { settings_.pressure = p; }
 
   // First half of the step: half-kick of the rates with the stress at t, then the cell at
   // mid-step (lengths and strain rates) and at the end of the step.
