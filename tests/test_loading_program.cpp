@@ -1,5 +1,6 @@
 // Sample preparation and loading programs (MODEL.md section 6): the plan of stages, the hard-disk
 // fluid, Maxwell velocities, cluster counting, and short runs of each preparation and program.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -57,6 +58,14 @@ TEST(Plan, CycleUnloadsToTheStartAndReloadsPastThePreviousMaximum) {
   const std::vector<std::string> expected = {"hard-disk fluid",     "compression P*=0.01", "compression P*=0.1",
                                              "unload P*=0.01",      "reload P*=0.1",       "compression P*=1"};
   EXPECT_EQ(labels, expected);
+  // What a reader of the run file recovers from the labels alone: each stage's branch.
+  std::vector<Branch> branches;
+  for (const Stage& st : plan) {
+    EXPECT_EQ(branch_of_label(st.label), st.branch) << st.label;
+    if (branches.empty() || branches.back() != st.branch) branches.push_back(st.branch);
+  }
+  EXPECT_EQ(branches, (std::vector<Branch>{Branch::preparation, Branch::compression, Branch::unload, Branch::reload,
+                                           Branch::compression}));
 }
 
 TEST(Plan, CohesionlessCycleGoesUpAndBack) {
@@ -148,6 +157,25 @@ TEST(Summary, CoordinationSplitBySign) {
   EXPECT_EQ(s.distant, 1);
 }
 
+// Records what the sample runner tells its observers; attaches a marked moduli record to the
+// states of the compression branch.
+struct RecordingObserver : StateObserver {
+  std::vector<std::string> events;
+  std::string name() const override { return "recorder"; }
+  void before_save(const SavedState& s, StateAttachments& attached) override {
+    events.push_back(fmt::format("before {} {}", s.index, s.record.label));
+    if (s.stage.branch != Branch::compression) return;
+    ModuliResult m;
+    m.bulk = 1000.0 + s.index;
+    attached.moduli = m;
+  }
+  void after_save(const SavedState& s) override { events.push_back(fmt::format("after {}", s.index)); }
+  std::string sample_complete(const Scene&, const std::string& run_file) override {
+    events.push_back("complete " + run_file);
+    return "recorder: done";
+  }
+};
+
 // Short runs: every relaxation state saved meets the criteria, Phi grows along the compression.
 class ShortRuns : public ::testing::Test {
  protected:
@@ -160,11 +188,35 @@ class ShortRuns : public ::testing::Test {
   std::vector<StateRecord> run(const std::string& text, SampleType type) {
     Scene s = scene_of(text + "[output]\nprogress_seconds = 1e9\n");
     s.output.directory = dir_.string();
-    const SampleOutcome out = run_sample(s, SampleId{type, 1}, {});
+    SampleCallbacks cb;
+    auto recorder = std::make_shared<RecordingObserver>();
+    cb.observers.push_back(recorder);
+    const SampleOutcome out = run_sample(s, SampleId{type, 1}, cb);
     EXPECT_TRUE(out.complete) << out.message;
     std::vector<StateRecord> states;
     const std::string path = sample_file(s, SampleId{type, 1});
     for (int k = 0; k < RunFile::state_count(path); ++k) states.push_back(RunFile::read_state(path, k));
+    // The observer saw each state before and after its write, in order, and the end once; what
+    // it attached was stored with the state; its message on the end reached the outcome.
+    std::vector<std::string> expected;
+    for (int k = 0; k < int(states.size()); ++k) {
+      expected.push_back(fmt::format("before {} {}", k, states[k].label));
+      expected.push_back(fmt::format("after {}", k));
+    }
+    expected.push_back("complete " + path);
+    EXPECT_EQ(recorder->events, expected);
+    for (int k = 0; k < int(states.size()); ++k) {
+      const bool attached = states[k].branch == Branch::compression;
+      EXPECT_EQ(RunFile::has_moduli(path, k), attached) << states[k].label;
+      if (attached && RunFile::has_moduli(path, k)) {
+        EXPECT_EQ(RunFile::read_moduli(path, k).bulk, 1000.0 + k);
+      }
+    }
+    EXPECT_NE(out.message.find("recorder: done"), std::string::npos) << out.message;
+    EXPECT_EQ(out.observer_seconds.size(), 1u);
+    if (!out.observer_seconds.empty()) {
+      EXPECT_EQ(out.observer_seconds[0].first, "recorder");
+    }
     for (const StateRecord& r : states) {
       EXPECT_TRUE(r.equilibrated) << r.label;
       if (r.stage >= 2 || (type != SampleType::type2 && r.stage == 1)) {
