@@ -32,8 +32,8 @@ sudo_if() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 packages=(build-essential cmake pkg-config dpkg-dev xz-utils
   libeigen3-dev libsuitesparse-dev libfftw3-dev libosmesa6-dev libhdf5-dev libpng-dev
   libfreetype-dev fonts-dejavu-core
-  libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev libspdlog-dev
-  libgtest-dev libgmock-dev libbenchmark-dev python3-matplotlib python3-h5py python3-numpy python3-scipy)
+  libcli11-dev libtomlplusplus-dev libfmt-dev
+  libgtest-dev libgmock-dev python3-matplotlib python3-h5py python3-numpy python3-scipy)
 
 missing=()
 for p in "${packages[@]}"; do
