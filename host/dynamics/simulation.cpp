@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "host/dynamics/remaining_time.hpp"
 #include "host/state/finite_watchdog.hpp"
 
 namespace cohdem {
@@ -114,7 +115,6 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_
   const long long max_steps = (long long)std::ceil(max_time / dt_);
   for (long long k = 0; k < max_steps; ++k) {
     step();
-    ++r.steps;
     if (step_ % check_every == 0) {
       core_.set_local_damping(gate_.update(time_, totals_.touching, totals_.interacting));
       r.last_check = check(criterion);
@@ -128,10 +128,11 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_
       if (std::chrono::duration<double>(now - last_report).count() >= progress_seconds) {
         last_report = now;
         const double wall = std::chrono::duration<double>(now - start).count();
-        const double eta = wall / double(k + 1) * double(max_steps - k - 1);
+        // At most: the budget's steps left, at the pace of those done.
+        const double remaining = remaining_seconds(wall, double(k + 1), double(max_steps - k - 1));
         const EquilibriumCheck c = check(criterion);
         on_progress({time_, 0.5 * (stress_[0][0] + stress_[1][1]), solid_fraction(),
-                     c.kinetic_per_grain, c.max_force, wall, eta});
+                     c.kinetic_per_grain, c.max_force, wall, remaining});
       }
     }
   }

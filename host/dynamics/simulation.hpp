@@ -19,7 +19,6 @@ struct RelaxResult {
   bool equilibrated = false;
   EquilibriumCheck last_check;
   double simulated_time = 0.0;  // spent in this call
-  long long steps = 0;
   double wall_seconds = 0.0;
 };
 
@@ -42,7 +41,6 @@ class Simulation {
     gate_ = DampingGate(lambda, settle_time, size());
     core_.set_local_damping(gate_.initial());
   }
-  const CellControl& cell_control() const { return control_; }
 
   // Advances one time step.
   const StepTotals& step();
@@ -60,7 +58,6 @@ class Simulation {
   const StepTotals& totals() const { return totals_; }
   const double (&stress() const)[2][2] { return stress_; }
   double time() const { return time_; }
-  long long step_count() const { return step_; }
   double dt() const { return dt_; }
   double solid_fraction() const;
   double coordination() const;  // z = 2 N_c / N over interacting pairs

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "host/dynamics/remaining_time.hpp"
 #include "host/state/finite_watchdog.hpp"
 #include "host/protocol/preparation.hpp"
 #include "host/io/run_file.hpp"
@@ -57,7 +58,8 @@ StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemS
       p.max_force = sim.totals().max_force;
       p.clusters = clusters;
       p.elapsed = seconds_since(t0);
-      p.eta = p.elapsed / std::max(1e-12, sim.time() - t_start) * (budget - (sim.time() - t_start));
+      // At most: the budget's simulated time left, at the pace so far.
+      p.eta = remaining_seconds(p.elapsed, sim.time() - t_start, budget - (sim.time() - t_start));
       report(p);
     }
   }

@@ -1,0 +1,17 @@
+#pragma once
+// The time-to-finish estimate of the progress lines: the pace so far, carried over the work left.
+// Progress lines only read it; nothing of a run depends on it.
+#include <algorithm>
+#include <cmath>
+
+namespace cohdem {
+
+// Wall seconds the `left` units of a task take at the pace of the `done` units that took
+// `elapsed` seconds (units: steps, simulated time, states). NaN before any unit is done: no pace
+// yet. Never negative: a task past its budget has nothing left.
+inline double remaining_seconds(double elapsed, double done, double left) {
+  if (!(done > 0)) return NAN;
+  return elapsed / done * std::max(0.0, left);
+}
+
+}  // namespace cohdem
