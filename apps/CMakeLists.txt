@@ -1,7 +1,10 @@
-# The cohdem command-line program. The CUDA variant carries the benchmark only.
-set(app_sources main.cpp command_bench.cpp bench/lammps_data.cpp bench/workloads.cpp)
+# The cohdem command-line program, one command_*.cpp per subcommand. The CUDA variant carries
+# the benchmark only.
+set(app_sources main.cpp global_options.cpp cli_checks.cpp command_bench.cpp bench/lammps_data.cpp
+    bench/workloads.cpp)
 if(NOT COHDEM_CUDA)
-  list(APPEND app_sources command_run.cpp command_info.cpp command_moduli.cpp command_render.cpp command_analyze.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)
+  list(APPEND app_sources command_run.cpp command_info.cpp command_moduli.cpp command_render.cpp
+       command_analyze.cpp command_plot.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)
 endif()
 add_executable(cohdem ${app_sources})
 target_include_directories(cohdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

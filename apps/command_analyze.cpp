@@ -1,18 +1,32 @@
 // `cohdem analyze RUN.h5 ...`: the measurements of MODEL.md section 7 on every equilibrium state,
 // stored back into each run file, a table per run, the consolidation-curve fit per run and, for
 // several runs, their joint fit beside the mean and sample-to-sample scatter of the runs' own.
-// `cohdem plot`: the plots.
 #include <fmt/core.h>
 
 #include <cmath>
 #include <exception>
+#include <memory>
+#include <optional>
+#include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
+#include "host/analysis/consolidation_fit.hpp"
 #include "host/analysis/run_analysis.hpp"
 #include "host/state/statistics.hpp"
 
 namespace cohdem::app {
 namespace {
+
+struct AnalyzeOptionsCli {
+  std::vector<std::string> files;
+  // Unset: each run's stored [analysis] settings.
+  std::optional<double> mesh_per_a;
+  std::optional<int> supersampling, bins;
+  bool write = true;
+  int bootstrap = BootstrapOptions{}.replicates;  // replicates behind the consolidation fits' errors
+};
 
 // "value +- error", or the value alone when there is no error (no bootstrap replicates).
 std::string with_error(double value, double error, const char* format, const char* error_format = nullptr) {
@@ -79,8 +93,6 @@ std::vector<double> fitted(const std::vector<RunAnalysis>& runs, double Consolid
   return v;
 }
 
-}  // namespace
-
 int analyze_command(const AnalyzeOptionsCli& o) {
   try {
     std::vector<RunAnalysis> runs;
@@ -103,15 +115,35 @@ int analyze_command(const AnalyzeOptionsCli& o) {
     } else if (runs.size() > 1) {
       fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
     }
-    return 0;
+    return kExitSuccess;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
 }
 
-int plot_command(const std::vector<std::string>& files, const std::string& directory) {
-  return plot_runs(files, directory);
+}  // namespace
+
+Subcommand add_analyze_command(CLI::App& app) {
+  auto o = std::make_shared<AnalyzeOptionsCli>();
+  CLI::App* cmd =
+      app.add_subcommand("analyze", "measurements of docs/MODEL.md section 7 on the equilibrium states of run files");
+  cmd->add_option("files", o->files, "run files (HDF5); several: also their joint fit and the sample-to-sample scatter")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--mesh-per-a", o->mesh_per_a,
+                  "indicator mesh cells per diameter a (default: the run's [analysis] mesh_per_a)")
+      ->check(finite_positive());
+  cmd->add_option("--supersampling", o->supersampling,
+                  "s x s points per mesh cell (default: the run's [analysis] supersampling)")
+      ->check(whole_in(1, 64));
+  cmd->add_option("--bins", o->bins, "bins of the force distributions (default: the run's [analysis] histogram_bins)")
+      ->check(whole_in(1, 100000));
+  cmd->add_option("--bootstrap", o->bootstrap, "bootstrap replicates behind the consolidation fits' errors (0: none)")
+      ->capture_default_str()
+      ->check(whole_in(0, 100000));
+  cmd->add_flag("!--no-write", o->write, "print only, leave the files untouched");
+  return {cmd, [o] { return analyze_command(*o); }};
 }
 
 }  // namespace cohdem::app

@@ -1,20 +1,24 @@
 // `cohdem bench`: particle-steps per second of the step kernels on the peer benchmark states,
 // for several sizes, workloads and thread counts. Each measurement runs in a child process,
-// since Kokkos fixes its thread count once per process.
+// since Kokkos fixes its thread count once per process. `--moduli` and `--render` time the
+// host-side work instead (bench/moduli_bench.cpp, bench/render_bench.cpp).
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <vector>
 
+#include "bench/bench_options.hpp"
 #include "bench/lammps_data.hpp"
 #include "bench/workloads.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "kernels/dem_core.hpp"
 #include "kernels/spatial_order.hpp"
 
@@ -51,27 +55,20 @@ int run_child(const BenchOptions& o) {
   std::printf("RESULT %s %d %d %d %.6f %.6e %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n,
               ExecSpace().concurrency(), o.steps, best, steps / best, steps / median,
               core.neighbor_list().builds() - builds_before, 2.0 * t.touching / o.child_n, core.contacts().size());
-  return 0;
+  return kExitSuccess;
 }
 
-}  // namespace
-
-int bench_command(const BenchOptions& o, const std::string& self) {
-  if (o.child) return run_child(o);
-  const std::string problem = bench_input_problem(o.data_dir, o.states, o.sizes, o.threads);
-  if (!problem.empty()) {
-    fmt::print(stderr, "cohdem bench: {}\n", problem);
-    return 2;
-  }
+// Each measurement in a child process (`self` is this program), one table row each.
+int run_children(const BenchOptions& o, const std::string& self) {
   fmt::print("cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
              "skin 0.1 a, local damping {}, backend {}, pair loop {}\n", o.steps, o.repeats, o.local_damping,
              ExecSpace::name(), pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");
   fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
              "particle-steps/s", "median", "rebuilds", "z", "pairs");
-  std::map<std::pair<std::string, std::string>, std::map<int, double>> rate;
-  for (const std::string& state : split(o.states)) {
-    for (const std::string& n : split(o.sizes)) {
-      for (const std::string& th : split(o.threads)) {
+  std::map<std::pair<std::string, int>, std::map<int, double>> rate;
+  for (const std::string& state : o.states) {
+    for (const int n : o.sizes) {
+      for (const int th : o.thread_counts) {
         std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
                                       self, th, n, state, o.steps, o.repeats, o.local_damping);
         cmd += fmt::format(" --data '{}'", o.data_dir);
@@ -86,7 +83,7 @@ int bench_command(const BenchOptions& o, const std::string& self) {
         const int rc = pclose(pipe);
         if (rc != 0 || result.empty()) {
           fmt::print(stderr, "cohdem bench: measurement failed: {}\n", cmd);
-          return 1;
+          return kExitFailure;
         }
         std::istringstream in(result.substr(7));
         std::string st;
@@ -106,7 +103,85 @@ int bench_command(const BenchOptions& o, const std::string& self) {
                  100.0 * by_threads.at(2) / (2.0 * by_threads.at(1)));
     }
   }
-  return 0;
+  return kExitSuccess;
+}
+
+}  // namespace
+
+Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const std::string& self) {
+  auto o = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand("bench", "throughput of the step kernels (particle-steps per second)");
+  o->data_dir = default_data_dir();
+  cmd->add_option("--data", o->data_dir, "folder of the LAMMPS peer states (stateA_N.data, stateB_N.data)")
+      ->capture_default_str()
+      ->check(CLI::ExistingDirectory);
+  // Lists: comma-separated, each item checked on its own.
+  const CLI::Validator size = whole_positive();
+  cmd->add_option("--sizes", o->sizes, "comma-separated N")->delimiter(',')->capture_default_str()->check(size);
+  cmd->add_option("--states", o->states, "comma-separated workloads: A, A-cohesive, B-cohesive")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::IsMember(workload_names()));
+  cmd->add_option("--thread-counts", o->thread_counts, "comma-separated thread counts")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(whole_in(1, kMaxThreads));
+  cmd->add_option("--steps", o->steps, "timed steps per measurement")->capture_default_str()->check(size);
+  cmd->add_option("--repeats", o->repeats,
+                  "timed blocks of --steps per measurement; the fastest and the median are reported "
+                  "(a shared machine's noise)")
+      ->capture_default_str()
+      ->check(whole_in(1, 100));
+  cmd->add_flag("--scalar-pairs", o->scalar_pairs,
+                "the scalar pair loop even where the build has the AVX-512 one (to compare them)");
+  cmd->add_option("--local-damping", o->local_damping,
+                  "local damping lambda of the kicks, as in the relaxations of the shipped scenes (0.3)")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 0.99));
+#if defined(COHDEM_WITH_HOST)
+  CLI::Option* moduli =
+      cmd->add_flag("--moduli", o->moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
+  cmd->add_option("--moduli-sizes", o->moduli_sizes, "comma-separated N of the moduli benchmark "
+                  "(peer states; 98784 and 113400: the 10976 one tiled 3 x 3, the 1400 one 9 x 9)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(size)
+      ->needs(moduli);
+  CLI::Option* render =
+      cmd->add_flag("--render", o->render, "time the force-network pictures instead")->excludes(moduli);
+  cmd->add_option("--render-sizes", o->render_sizes, "comma-separated N of the rendering benchmark")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(size)
+      ->needs(render);
+  cmd->add_option("--render-width", o->render_width, "picture width in pixels")
+      ->capture_default_str()
+      ->check(whole_in(16, 16384))
+      ->needs(render);
+#endif
+  // Child mode, for the measurements run_children starts.
+  CLI::Option* child_n = cmd->add_option("--child-n", o->child_n)->group("")->check(size);
+  CLI::Option* child_state =
+      cmd->add_option("--child-state", o->child_state)->group("")->check(CLI::IsMember(workload_names()));
+  cmd->add_flag("--child", o->child, "internal: one measurement in this process")
+      ->group("")
+      ->needs(child_n)
+      ->needs(child_state);
+  return {cmd, [o, &global, self] {
+            if (!o->child) {  // a child measures what its parent checked
+              const std::string problem = missing_peer_state(*o);
+              if (!problem.empty()) {
+                fmt::print(stderr, "cohdem bench: {}\n", problem);
+                return kExitBadInput;
+              }
+            }
+#if defined(COHDEM_WITH_HOST)
+            if (o->moduli) return with_kokkos(global, [&] { return moduli_bench(*o); });
+            if (o->render) return render_bench(*o);
+#endif
+            if (o->child) return with_kokkos(global, [&] { return run_child(*o); });
+            return run_children(*o, self);
+          }};
 }
 
 }  // namespace cohdem::app

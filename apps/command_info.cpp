@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <exception>
+#include <memory>
 #include <string>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "host/io/run_file.hpp"
 
 namespace cohdem::app {
@@ -14,8 +16,6 @@ namespace {
 
 // A measure of the equilibrium criterion, "-" for states that are not relaxations.
 std::string measure(double v) { return std::isnan(v) ? "-" : fmt::format("{:.2g}", v); }
-
-}  // namespace
 
 int info_command(const std::string& path) {
   try {
@@ -37,11 +37,20 @@ int info_command(const std::string& path) {
                              int(r.criteria.kinetic)),
                  measure(r.measures.max_dashpot_force), measure(r.measures.max_dashpot_moment));
     }
-    return 0;
-  } catch (const std::exception& e) {
+    return kExitSuccess;
+  } catch (const std::exception& e) {  // not a run file, or not one this version reads
     fmt::print(stderr, "cohdem: {}\n", e.what());
-    return 1;
+    return kExitBadInput;
   }
+}
+
+}  // namespace
+
+Subcommand add_info_command(CLI::App& app) {
+  auto path = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("info", "summarize a run file: states, cell, pressure, criteria");
+  cmd->add_option("file", *path, "run file (HDF5)")->required()->check(CLI::ExistingFile);
+  return {cmd, [path] { return info_command(*path); }};
 }
 
 }  // namespace cohdem::app

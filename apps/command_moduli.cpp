@@ -3,13 +3,24 @@
 #include <fmt/core.h>
 
 #include <exception>
+#include <memory>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "host/io/run_file.hpp"
 #include "host/elastic/state_moduli.hpp"
 
 namespace cohdem::app {
 namespace {
+
+struct ModuliOptionsCli {
+  std::string file;
+  int state = -1;  // every state when negative
+  bool geometric = false;
+  double pivot_tolerance = 1e-12;
+  bool write = true;
+};
 
 void print_header() {
   fmt::print("{:>5} {:<26} {:>9} {:>8} {:>6} {:>6} {:>7} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} "
@@ -35,8 +46,7 @@ void print_row(int k, const StateRecord& r, const ModuliResult& m) {
   }
 }
 
-}  // namespace
-
+// Exit status 0, kExitBadInput for a bad file or index, kExitUnstableState when a state is unstable.
 int moduli_command(const ModuliOptionsCli& o) {
   try {
     const Scene scene = parse_scene(RunFile::scene_text(o.file), o.file + " (stored scene)");
@@ -70,11 +80,30 @@ int moduli_command(const ModuliOptionsCli& o) {
       if (o.write) computed.emplace_back(k, m);
     }
     if (!computed.empty()) RunFile::write_moduli(o.file, computed);  // one rewrite for all
-    return unstable > 0 ? 3 : 0;
+    return unstable > 0 ? kExitUnstableState : kExitSuccess;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
-    return 2;
+    return kExitBadInput;
   }
+}
+
+}  // namespace
+
+Subcommand add_moduli_command(CLI::App& app, const GlobalOptions& global) {
+  auto o = std::make_shared<ModuliOptionsCli>();
+  CLI::App* cmd = app.add_subcommand("moduli", "elastic moduli of the equilibrium states of a run file");
+  cmd->add_option("file", o->file, "run file (HDF5); the results are written into it")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--state", o->state, "one state (index; default: every equilibrium state)")
+      ->check(whole_index());
+  cmd->add_flag("--geometric", o->geometric, "include the geometric terms of the pre-existing forces");
+  cmd->add_option("--pivot-tolerance", o->pivot_tolerance,
+                  "a Cholesky pivot below this fraction of its diagonal entry means a zero mode")
+      ->capture_default_str()
+      ->check(finite_in(0.0, 1.0));
+  cmd->add_flag("!--no-write", o->write, "print only, leave the file untouched");
+  return {cmd, [o, &global] { return with_kokkos(global, [&] { return moduli_command(*o); }); }};
 }
 
 }  // namespace cohdem::app

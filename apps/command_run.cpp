@@ -4,15 +4,18 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <utility>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "state_observers.hpp"
+#include "host/dynamics/remaining_time.hpp"
 #include "host/protocol/campaign.hpp"
 #include "host/state/finite_watchdog.hpp"
 #include "host/io/run_file.hpp"
@@ -22,9 +25,11 @@
 namespace cohdem::app {
 namespace {
 
-constexpr int kExitBadInput = 2;
-constexpr int kExitNotEquilibrated = 3;
-constexpr int kExitNumericalFailure = 4;  // a NaN or an infinity in the dynamics (host/finite_watchdog.hpp)
+struct RunOptions {
+  std::string scene_path;
+  std::string output;  // overrides [output] directory when not empty
+  bool check_only = false;
+};
 
 // "force, kinetic": the criteria of MODEL.md section 5 that did not hold at the end of the budget.
 std::string unmet_criteria(const EquilibriumFlags& c) {
@@ -99,7 +104,7 @@ void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
 struct CampaignClock {
   int total = 0, done = 0, finished_here = 0;
   double seconds_here = 0;
-  double eta() const { return finished_here ? seconds_here / finished_here * (total - done) : NAN; }
+  double eta() const { return remaining_seconds(seconds_here, finished_here, total - done); }
 };
 
 std::string seconds(double s) {
@@ -108,8 +113,6 @@ std::string seconds(double s) {
   if (s < 7200) return fmt::format("{:.1f} min", s / 60);
   return fmt::format("{:.1f} h", s / 3600);
 }
-
-}  // namespace
 
 int run_command(const RunOptions& options) {
   Scene scene;
@@ -122,7 +125,7 @@ int run_command(const RunOptions& options) {
   if (!options.output.empty()) scene.output.directory = options.output;
   const std::vector<SampleId> samples = campaign_samples(scene);
   print_plan(scene, samples);
-  if (options.check_only) return 0;
+  if (options.check_only) return kExitSuccess;
 
   try {
     CampaignClock clock;
@@ -198,7 +201,7 @@ int run_command(const RunOptions& options) {
       const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
       if (k + 1 == samples.size()) fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
     }
-    return any_failed ? kExitNotEquilibrated : 0;
+    return any_failed ? kExitNotEquilibrated : kExitSuccess;
   } catch (const NumericalFailure& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return kExitNumericalFailure;
@@ -207,8 +210,20 @@ int run_command(const RunOptions& options) {
     return kExitBadInput;
   } catch (const std::exception& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
-    return 1;
+    return kExitFailure;
   }
+}
+
+}  // namespace
+
+Subcommand add_run_command(CLI::App& app, const GlobalOptions& global) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "run a scene: prepare the sample, apply the loading program");
+  cmd->add_option("scene", o->scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "folder of the run files (default: the scene's [output] directory)")
+      ->check(folder_to_write());
+  cmd->add_flag("--check", o->check_only, "validate the scene and print the plan, write nothing");
+  return {cmd, [o, &global] { return with_kokkos(global, [&] { return run_command(*o); }); }};
 }
 
 }  // namespace cohdem::app

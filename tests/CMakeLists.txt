@@ -60,6 +60,8 @@ if(NOT COHDEM_CUDA)
   add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
   set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false"
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli_errors PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
   cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_host)
   cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_host)
   cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_host)

@@ -2,7 +2,7 @@
 # `cohdem bench` on the smallest peer state, with the states this build tree unpacked (no --data):
 # a few steps, two timed blocks, one measured rate per line, the scalar pair loop on request; a bad
 # repeat count, an unknown workload, a size without a state and a missing data folder are refused
-# with exit status 2 and a message naming the option.
+# with exit status 2 and a message naming the option (tests/cli_errors.sh: every other option).
 # usage: bench_smoke.sh COHDEM
 set -euo pipefail
 cohdem=$1
@@ -25,9 +25,9 @@ refused() {  # expected-text args...: exit 2 and the text in the message
   grep -q -- "$text" bad.log || { cat bad.log; echo "FAIL: bench $*: no '$text' in the message"; exit 1; }
 }
 refused "repeats" --repeats 0
-refused "unknown workload 'C'" --states C --sizes 1400
-refused "no peer state" --sizes 1234
-refused "no peer state" --data /nonexistent --sizes 1400
+refused "--states: C not in" --states C --sizes 1400
+refused "--sizes 1234: no peer state" --sizes 1234
+refused "--data: Directory does not exist" --data /nonexistent --sizes 1400
 refused "--sizes" --sizes 14x0
 rm -f bad.log
 echo "bench smoke: ok"

@@ -24,7 +24,6 @@ PeerState read_lammps_data(const std::string& path) {
   double lo[2] = {0, 0}, hi[2] = {0, 0};
   std::string line, section;
   int lineno = 0;
-  std::map<long, int> index_of;  // LAMMPS atom id -> our index (file order of Atoms)
   std::vector<double> x, y, d;
   std::vector<long> ids;
   std::map<long, std::array<double, 3>> vel;  // vx, vy, omega_z
@@ -56,7 +55,6 @@ PeerState read_lammps_data(const std::string& path) {
       int type;
       double diam, density, px, py, pz;
       if (!(row >> type >> diam >> density >> px >> py >> pz)) fail(path, lineno, "bad Atoms row");
-      index_of[id] = int(ids.size());
       ids.push_back(id);
       d.push_back(diam);
       x.push_back(px);

@@ -5,9 +5,10 @@
 
 #include <chrono>
 
+#include "bench/bench_options.hpp"
 #include "bench/peer_states.hpp"
 #include "bench/workloads.hpp"
-#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "host/elastic/moduli.hpp"
 
 namespace cohdem::app {
@@ -27,8 +28,7 @@ int moduli_bench(const BenchOptions& o) {
   fmt::print("{:>6} {:>7} {:>8} {:>7} {:>10} {:>10} {:>9} {:>8} {:>8} {:>11} {:>11} {:>11} {:>11}\n", "N", "bonds",
              "rattlers", "dofs", "network_s", "assembly_s", "factor_s", "solve_s", "total_s", "cholmod_MiB",
              "max_rss_MiB", "B", "G");
-  for (const std::string& size : split(o.moduli_sizes)) {
-    const int n = std::stoi(size);
+  for (const int n : o.moduli_sizes) {
     const SystemState st = with_contacts(peer_state_a(o.data_dir, n), params);
     const auto t0 = std::chrono::steady_clock::now();
     const ElasticNetwork net = elastic_network(st, params, 0.0);
@@ -42,7 +42,7 @@ int moduli_bench(const BenchOptions& o) {
                m.stable ? "" : "  UNSTABLE at " + m.failed_dof);
     std::fflush(stdout);
   }
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace cohdem::app

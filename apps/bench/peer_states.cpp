@@ -4,10 +4,13 @@
 #include <cmath>
 #include <vector>
 
+#include "bench/workloads.hpp"
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem::app {
+namespace {
 
+// The peer state repeated `tiles` x `tiles` times (a periodic state stays one).
 PeerState tiled(const PeerState& peer, int tiles) {
   PeerState out;
   const int n = peer.particles.size();
@@ -29,10 +32,12 @@ PeerState tiled(const PeerState& peer, int tiles) {
   return out;
 }
 
+}  // namespace
+
 PeerState peer_state_a(const std::string& dir, int n) {
-  if (n == 98784) return tiled(read_lammps_data(dir + "/stateA_10976.data"), 3);
-  if (n == 113400) return tiled(read_lammps_data(dir + "/stateA_1400.data"), 9);
-  return read_lammps_data(dir + "/stateA_" + std::to_string(n) + ".data");
+  const TiledPeerFile source = peer_state_a_source(dir, n);
+  const PeerState peer = read_lammps_data(source.file);
+  return source.tiles == 1 ? peer : tiled(peer, source.tiles);
 }
 
 SystemState with_contacts(const PeerState& peer, const ContactParams& p) {

@@ -6,9 +6,10 @@
 #include <chrono>
 #include <filesystem>
 
+#include "bench/bench_options.hpp"
 #include "bench/peer_states.hpp"
 #include "bench/workloads.hpp"
-#include "commands.hpp"
+#include "exit_codes.hpp"
 #include "render/gl_renderer.hpp"
 #include "host/pictures/network_picture.hpp"
 #include "render/png_writer.hpp"
@@ -28,8 +29,8 @@ int render_bench(const BenchOptions& o) {
              o.render_width);
   fmt::print("{:>6} {:>7} {:>11} {:>10} {:>9} {:>9} {:>8} {:>10}\n", "N", "pairs", "image", "picture_s", "render_s",
              "png_s", "total_s", "primitives");
-  for (const std::string& size : split(o.render_sizes)) {
-    const SystemState st = with_contacts(peer_state_a(o.data_dir, std::stoi(size)), params);
+  for (const int size : o.render_sizes) {
+    const SystemState st = with_contacts(peer_state_a(o.data_dir, size), params);
     render::NetworkStyle style;
     style.width_px = o.render_width;
     style.title = "bench";
@@ -50,7 +51,7 @@ int render_bench(const BenchOptions& o) {
                picture_s + render_s + png_s, picture.disks.size() + picture.segments.size());
     std::fflush(stdout);
   }
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace cohdem::app

@@ -2,16 +2,23 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 namespace cohdem::app {
+namespace {
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) if (!item.empty()) out.push_back(item);
-  return out;
+// "" when `file` exists, else the message naming `option` and its value `n`.
+std::string missing(const std::string& option, int n, const std::string& file, const std::string& data_dir) {
+  if (std::filesystem::is_regular_file(file)) return "";
+  return option + " " + std::to_string(n) + ": no peer state " + file + " (--data '" + data_dir +
+         "'; the states of N = 1400, 5600 and 10976 unpack from apps/bench/peers/lammps/data.tar.xz when CMake "
+         "configures)";
+}
+
+}  // namespace
+
+const std::vector<std::string>& workload_names() {
+  static const std::vector<std::string> names{"A", "A-cohesive", "B-cohesive"};
+  return names;
 }
 
 std::string default_data_dir() { return COHDEM_PEER_DATA_DIR; }
@@ -20,33 +27,26 @@ std::string peer_state_file(const std::string& data_dir, const std::string& work
   return data_dir + "/state" + workload.substr(0, 1) + "_" + std::to_string(n) + ".data";
 }
 
-std::string bench_input_problem(const std::string& data_dir, const std::string& workloads,
-                                const std::string& sizes, const std::string& thread_counts) {
-  const auto positive = [](const std::string& item) {
-    return !item.empty() && item.size() < 10 && item.find_first_not_of("0123456789") == std::string::npos &&
-           std::stoi(item) > 0;
-  };
-  const std::vector<std::string> states = split(workloads), ns = split(sizes), threads = split(thread_counts);
-  if (states.empty()) return "--states '" + workloads + "' lists no workload";
-  if (ns.empty()) return "--sizes '" + sizes + "' lists no N";
-  if (threads.empty()) return "--thread-counts '" + thread_counts + "' lists no thread count";
-  for (const std::string& s : states) {
-    if (s != "A" && s != "A-cohesive" && s != "B-cohesive") {
-      return "--states: unknown workload '" + s + "'; allowed: A, A-cohesive, B-cohesive";
+TiledPeerFile peer_state_a_source(const std::string& data_dir, int n) {
+  if (n == 98784) return {peer_state_file(data_dir, "A", 10976), 3};
+  if (n == 113400) return {peer_state_file(data_dir, "A", 1400), 9};
+  return {peer_state_file(data_dir, "A", n), 1};
+}
+
+std::string missing_peer_state(const BenchOptions& o) {
+  const auto first_missing = [&](const std::string& option, const std::vector<int>& sizes) {
+    for (int n : sizes) {
+      const std::string problem = missing(option, n, peer_state_a_source(o.data_dir, n).file, o.data_dir);
+      if (!problem.empty()) return problem;
     }
-  }
-  for (const std::string& t : threads) {
-    if (!positive(t)) return "--thread-counts: '" + t + "' is not a positive whole number";
-  }
-  for (const std::string& n : ns) {
-    if (!positive(n)) return "--sizes: '" + n + "' is not a positive whole number";
-    for (const std::string& s : states) {
-      const std::string file = peer_state_file(data_dir, s, std::stoi(n));
-      if (!std::filesystem::is_regular_file(file)) {
-        return "no peer state " + file + " (--data '" + data_dir +
-               "'; the states of N = 1400, 5600 and 10976 unpack from apps/bench/peers/lammps/data.tar.xz when "
-               "CMake configures)";
-      }
+    return std::string();
+  };
+  if (o.moduli) return first_missing("--moduli-sizes", o.moduli_sizes);
+  if (o.render) return first_missing("--render-sizes", o.render_sizes);
+  for (int n : o.sizes) {
+    for (const std::string& s : o.states) {
+      const std::string problem = missing("--sizes", n, peer_state_file(o.data_dir, s, n), o.data_dir);
+      if (!problem.empty()) return problem;
     }
   }
   return "";

@@ -4,11 +4,13 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_options.hpp"
 #include "kernels/contact_law.hpp"
 
 namespace cohdem::app {
 
-std::vector<std::string> split(const std::string& comma_separated);
+// The workloads `--states` names: "A", "A-cohesive", "B-cohesive".
+const std::vector<std::string>& workload_names();
 
 // The peer data folder: the states CMake unpacked into this build tree.
 std::string default_data_dir();
@@ -16,9 +18,18 @@ std::string default_data_dir();
 // The data file of one workload ("A", "A-cohesive", "B-cohesive": state A or B) at N disks.
 std::string peer_state_file(const std::string& data_dir, const std::string& workload, int n);
 
-// What is wrong with a benchmark's lists or data folder, naming the option; "" when nothing is.
-std::string bench_input_problem(const std::string& data_dir, const std::string& workloads,
-                                const std::string& sizes, const std::string& thread_counts);
+// Where the host-side benchmarks' dense state A of N disks comes from: the peer file of N = 1400,
+// 5600 or 10976 as it is, or one tiled past 1e5 disks: the 10976 one 3 x 3 (98784), the 1400 one
+// 9 x 9 (113400).
+struct TiledPeerFile {
+  std::string file;
+  int tiles = 1;  // copies along each side
+};
+TiledPeerFile peer_state_a_source(const std::string& data_dir, int n);
+
+// The first peer state the benchmark asks for that is not in the data folder, as a message naming
+// its option (--sizes, --moduli-sizes or --render-sizes) and the folder; "" when all are there.
+std::string missing_peer_state(const BenchOptions& options);
 
 // "A": the peer model (the model's material without adhesion, rolling as in the LAMMPS input);
 // "A-cohesive", "B-cohesive": the model's default material with mu_R/a = 0.005.

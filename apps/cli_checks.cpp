@@ -1,0 +1,75 @@
+#include "cli_checks.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+
+namespace cohdem::app {
+namespace {
+
+// The finite number `text` spells, if it spells one.
+std::optional<double> finite_number(const std::string& text) {
+  double value = 0;
+  if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+CLI::Validator whole_in(long long lo, long long hi) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        long long value = 0;
+        if (CLI::detail::lexical_cast(text, value) && value >= lo && value <= hi) return std::string();
+        return fmt::format("'{}' is not a whole number in [{}, {}]", text, lo, hi);
+      },
+      fmt::format("[{} - {}]", lo, hi));
+}
+
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        const std::optional<double> v = finite_number(text);
+        if (v && *v >= lo && *v <= hi) return std::string();
+        return fmt::format("'{}' is not a finite number in [{}, {}]", text, lo, hi);
+      },
+      fmt::format("[{} - {}]", lo, hi));
+}
+
+CLI::Validator finite_positive() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const std::optional<double> v = finite_number(text);
+        if (v && *v > 0) return std::string();
+        return fmt::format("'{}' is not a finite number above zero", text);
+      },
+      "POSITIVE");
+}
+
+CLI::Validator file_to_write() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const std::filesystem::path path(text);
+        if (std::filesystem::is_directory(path)) return fmt::format("'{}' is a folder, not a file", text);
+        const std::filesystem::path folder = path.parent_path();
+        if (!folder.empty() && !std::filesystem::is_directory(folder))
+          return fmt::format("no folder '{}' to write '{}' into", folder.string(), text);
+        return std::string();
+      },
+      "FILE");
+}
+
+CLI::Validator folder_to_write() {
+  return CLI::Validator(
+      [](std::string& text) {
+        const std::filesystem::path path(text);
+        if (std::filesystem::exists(path) && !std::filesystem::is_directory(path))
+          return fmt::format("'{}' is a file, not a folder", text);
+        return std::string();
+      },
+      "DIR");
+}
+
+}  // namespace cohdem::app

@@ -1,0 +1,21 @@
+#pragma once
+// The exit statuses of the cohdem program, a name for each meaning (README.md, "The program").
+// Scripts such as scripts/extremes.sh tell the outcomes of a run apart by them.
+
+namespace cohdem::app {
+
+constexpr int kExitSuccess = 0;
+// `cohdem run` stopped by an error the input does not explain (a run file that cannot be
+// written); a `cohdem bench` measurement that failed.
+constexpr int kExitFailure = 1;
+// A bad command line, scene or file; the message names the option, the key or the file.
+constexpr int kExitBadInput = 2;
+// `cohdem run`: a state missed equilibrium within its budget (the message names the criteria).
+constexpr int kExitNotEquilibrated = 3;
+// `cohdem moduli`: a state is mechanically unstable (its factorization failed). The same status
+// as a missed equilibrium: in both, a state the command was asked for failed its goal.
+constexpr int kExitUnstableState = 3;
+// `cohdem run`: a NaN or an infinity in the dynamics (host/state/finite_watchdog.hpp).
+constexpr int kExitNumericalFailure = 4;
+
+}  // namespace cohdem::app

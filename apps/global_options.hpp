@@ -1,0 +1,24 @@
+#pragma once
+// The options given before the subcommand (`cohdem --threads N SUBCOMMAND ...`), and the Kokkos
+// session that honours them.
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace cohdem::app {
+
+// More threads than any machine this runs on has cores: a typing error, refused at parse time
+// rather than handed to the OpenMP runtime.
+constexpr int kMaxThreads = 1024;
+
+struct GlobalOptions {
+  int threads = 0;  // 0: OMP_NUM_THREADS, or all cores
+};
+
+void add_global_options(CLI::App& app, GlobalOptions& options);
+
+// Runs `body` with Kokkos up, on the requested thread count; returns its exit status. Kokkos
+// comes up only after the command line is parsed, and only for the subcommands that run kernels.
+int with_kokkos(const GlobalOptions& options, const std::function<int()>& body);
+
+}  // namespace cohdem::app
