@@ -1,6 +1,19 @@
 #include "contacts.hpp"
 
+#include <string>
+
 namespace cohdem {
+namespace {
+
+// The keys are written by whoever builds the list, so they need no zero fill; the rest start at
+// zero.
+template <class T>
+Kokkos::View<T*, MemSpace> column_of(const std::string& label, int n_pairs, bool key) {
+  if (key) return Kokkos::View<T*, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, label), n_pairs);
+  return Kokkos::View<T*, MemSpace>(label, n_pairs);
+}
+
+}  // namespace
 
 void Contacts::allocate(int n_particles, int n_pairs) {
   if (n_particles != n_particles_) {
@@ -10,13 +23,12 @@ void Contacts::allocate(int n_particles, int n_pairs) {
   }
   n_pairs_ = n_pairs;
   // Rebuilds are rare: storage is sized exactly, so every kernel can rely on View extents.
-  i_ = IndexView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "first_index"), n_pairs);
-  j_ = IndexView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "second_index"), n_pairs);
+  // The rows of pair_fields.hpp, labelled by their accessor.
+#define COHDEM_PAIR_ALLOCATE(accessor, T, column, unit, flags) \
+  columns_.accessor = column_of<T>(#accessor, n_pairs, ((flags) & kKey) != 0);
+  COHDEM_PAIR_FIELDS(COHDEM_PAIR_ALLOCATE)
+#undef COHDEM_PAIR_ALLOCATE
   second_pairs_ = IndexView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "second_pairs"), n_pairs);
-  f_t_ = ScalarView("tangential_force", n_pairs);
-  gamma_ = ScalarView("rolling_moment", n_pairs);
-  state_ = StateView("state", n_pairs);
-  f_n_ = ScalarView("normal_force", n_pairs);
   alpha_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "dashpot"), n_pairs);
   alpha_t_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "tangential_dashpot"), n_pairs);
   alpha_r_ = ScalarView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "rolling_dashpot"), n_pairs);

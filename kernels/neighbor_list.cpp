@@ -58,32 +58,34 @@ void build_second_rows(Contacts& c, int n_particles) {
   sort_rows(offsets, pairs, n_particles);
 }
 
-// Copies tangential force and rolling moment of pairs present in `old` (matched by (i, j)).
+// The history of old pair `from` (none when from < 0) as that of pair p of `now`: every kHistory
+// row of pair_fields.hpp.
+KOKKOS_INLINE_FUNCTION void carry_pair_history(const PairColumns& now, int p, const PairColumns& old, int from) {
+#define COHDEM_CARRY(accessor, T, column, unit, flags) \
+  if constexpr (((flags) & kHistory) != 0) now.accessor(p) = from >= 0 ? old.accessor(from) : static_cast<T>(0);
+  COHDEM_PAIR_FIELDS(COHDEM_CARRY)
+#undef COHDEM_CARRY
+}
+
+// Copies the history of the pairs present in `old` (matched by (i, j)); the others start at zero.
 void carry_history(const Contacts& old, Contacts& now) {
   const int n_pairs = now.size();
+  const PairColumns now_columns = now.columns(), old_columns = old.columns();
   IndexView i = now.first_index(), j = now.second_index();
-  ScalarView ft = now.tangential_force(), gamma = now.rolling_moment();
-  StateView state = now.state();
-  if (old.size() == 0 || old.particle_count() != now.particle_count()) {
-    Kokkos::deep_copy(ft, 0.0);
-    Kokkos::deep_copy(gamma, 0.0);
-    Kokkos::deep_copy(state, 0);
-    return;
-  }
+  const bool matching = old.size() > 0 && old.particle_count() == now.particle_count();
   IndexView old_off = old.first_offset(), old_j = old.second_index();
-  ScalarView old_ft = old.tangential_force(), old_gamma = old.rolling_moment();
-  StateView old_state = old.state();
   Kokkos::parallel_for(
       "cohdem::carry_history", Kokkos::RangePolicy<ExecSpace>(0, n_pairs), KOKKOS_LAMBDA(int p) {
-        int lo = old_off(i(p)), hi = old_off(i(p) + 1);
-        while (lo < hi) {  // binary search of j(p) in the sorted old row of i(p)
-          const int mid = (lo + hi) / 2;
-          if (old_j(mid) < j(p)) lo = mid + 1; else hi = mid;
+        int from = -1;
+        if (matching) {
+          int lo = old_off(i(p)), hi = old_off(i(p) + 1);
+          while (lo < hi) {  // binary search of j(p) in the sorted old row of i(p)
+            const int mid = (lo + hi) / 2;
+            if (old_j(mid) < j(p)) lo = mid + 1; else hi = mid;
+          }
+          if (lo < old_off(i(p) + 1) && old_j(lo) == j(p)) from = lo;
         }
-        const bool found = lo < old_off(i(p) + 1) && old_j(lo) == j(p);
-        ft(p) = found ? old_ft(lo) : 0.0;
-        gamma(p) = found ? old_gamma(lo) : 0.0;
-        state(p) = found ? old_state(lo) : 0;
+        carry_pair_history(now_columns, p, old_columns, from);
       });
 }
 

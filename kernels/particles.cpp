@@ -4,15 +4,10 @@ namespace cohdem {
 
 void Particles::resize(int n) {
   n_ = n;
-  s_ = Vec2View("reduced_position", n);
-  v_ = Vec2View("velocity", n);
-  f_ = Vec2View("force", n);
-  theta_ = ScalarView("rotation", n);
-  omega_ = ScalarView("angular_velocity", n);
-  d_ = ScalarView("diameter", n);
-  m_ = ScalarView("mass", n);
-  inertia_ = ScalarView("inertia", n);
-  torque_ = ScalarView("torque", n);
+  // Every row of disk_fields.hpp, labelled by its accessor.
+#define COHDEM_DISK_ALLOCATE(accessor, ...) accessor##_ = decltype(accessor##_)(#accessor, n);
+  COHDEM_DISK_FIELDS(COHDEM_DISK_ALLOCATE, COHDEM_DISK_ALLOCATE)
+#undef COHDEM_DISK_ALLOCATE
   kinematics_ = KinematicsView("kinematics", n);
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 // Structure-of-arrays storage of the disks, with named accessors.
+#include "disk_fields.hpp"
 #include "kokkos_types.hpp"
 
 namespace cohdem {
@@ -18,17 +19,16 @@ class Particles {
   void resize(int n);
   int size() const { return n_; }
 
-  // Reduced positions s in [0,1)^2; r = diag(L) s.
-  Vec2View reduced_position() const { return s_; }
-  // Velocities relative to the affine flow of the cell (real units).
-  Vec2View velocity() const { return v_; }
-  ScalarView rotation() const { return theta_; }
-  ScalarView angular_velocity() const { return omega_; }
-  ScalarView diameter() const { return d_; }
-  ScalarView mass() const { return m_; }
-  ScalarView inertia() const { return inertia_; }
-  Vec2View force() const { return f_; }
-  ScalarView torque() const { return torque_; }
+  // One accessor per row of disk_fields.hpp: reduced_position(), velocity(), rotation(),
+  // angular_velocity(), diameter(), mass(), inertia(), force(), torque().
+#define COHDEM_DISK_SCALAR(accessor, T, column, unit, flags) \
+  Kokkos::View<T*, MemSpace> accessor() const { return accessor##_; }
+#define COHDEM_DISK_VECTOR(accessor, T, column_x, column_y, unit, flags) \
+  Kokkos::View<T* [2], MemSpace> accessor() const { return accessor##_; }
+  COHDEM_DISK_FIELDS(COHDEM_DISK_SCALAR, COHDEM_DISK_VECTOR)
+#undef COHDEM_DISK_SCALAR
+#undef COHDEM_DISK_VECTOR
+
   // What the pair kernel reads of each disk, a row per disk so that one load brings a disk:
   // reduced position, half-step velocity, the velocity predicted at the end of the step (seen by
   // the normal dashpot; it lives only here), angular velocity, radius. Written by pack_kinematics
@@ -38,8 +38,11 @@ class Particles {
 
  private:
   int n_ = 0;
-  Vec2View s_, v_, f_;
-  ScalarView theta_, omega_, d_, m_, inertia_, torque_;
+#define COHDEM_DISK_SCALAR(accessor, T, column, unit, flags) Kokkos::View<T*, MemSpace> accessor##_;
+#define COHDEM_DISK_VECTOR(accessor, T, column_x, column_y, unit, flags) Kokkos::View<T* [2], MemSpace> accessor##_;
+  COHDEM_DISK_FIELDS(COHDEM_DISK_SCALAR, COHDEM_DISK_VECTOR)
+#undef COHDEM_DISK_SCALAR
+#undef COHDEM_DISK_VECTOR
   KinematicsView kinematics_;
 };
 

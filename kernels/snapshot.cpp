@@ -1,6 +1,8 @@
 #include "snapshot.hpp"
 
+#include <array>
 #include <stdexcept>
+#include <string>
 
 #include "contact_law.hpp"
 
@@ -12,102 +14,101 @@ auto host_of(const View& v) {
   return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
 }
 
+// Calls f(view, columns) for each row of disk_fields.hpp: the device array and the snapshot
+// members it holds, an std::array of one (scalar row) or of x and y (vector row).
+template <class F>
+void for_each_disk_array(const Particles& p, F&& f) {
+  using S = ParticleSnapshot;
+#define COHDEM_DISK_SCALAR(accessor, T, column, unit, flags) f(p.accessor(), std::array{&S::column});
+#define COHDEM_DISK_VECTOR(accessor, T, column_x, column_y, unit, flags) \
+  f(p.accessor(), std::array{&S::column_x, &S::column_y});
+  COHDEM_DISK_FIELDS(COHDEM_DISK_SCALAR, COHDEM_DISK_VECTOR)
+#undef COHDEM_DISK_SCALAR
+#undef COHDEM_DISK_VECTOR
+}
+
+// Calls f(view, column) for each row of pair_fields.hpp: the device array and its snapshot member.
+template <class F>
+void for_each_pair_array(const Contacts& c, F&& f) {
+#define COHDEM_PAIR_ARRAY(accessor, T, column, unit, flags) f(c.accessor(), &ContactSnapshot::column);
+  COHDEM_PAIR_FIELDS(COHDEM_PAIR_ARRAY)
+#undef COHDEM_PAIR_ARRAY
+}
+
+// Component c of disk k in a View of one value per disk (rank 1) or of one per axis (rank 2).
+template <class View>
+auto& element(const View& v, int k, std::size_t c) {
+  if constexpr (int(View::rank) == 1) {
+    return v(k);
+  } else {
+    return v(k, c);
+  }
+}
+
+// Refuses a snapshot (built by hand) with a column of another length than the first: the copies
+// would read past its end.
+template <class Snapshot>
+void require_equal_columns(const Snapshot& s, const char* what) {
+  const std::size_t n = s.size();
+  Snapshot::for_each_column([&](const auto& column) {
+    const std::size_t m = (s.*column.values).size();
+    if (m != n)
+      throw std::invalid_argument(std::string("copy_to_device: ") + what + " column " + column.name + " holds " +
+                                  std::to_string(m) + " values, not " + std::to_string(n));
+  });
+}
+
 }  // namespace
 
 void ParticleSnapshot::resize(int n) {
-  for (auto* a : {&sx, &sy, &vx, &vy, &theta, &omega, &diameter, &mass, &inertia, &fx, &fy, &torque}) {
-    a->assign(n, 0.0);
-  }
+  for_each_column([&](const auto& column) { (this->*column.values).assign(n, {}); });
 }
 
 ParticleSnapshot copy_to_host(const Particles& p) {
   ParticleSnapshot out;
   const int n = p.size();
   out.resize(n);
-  auto s = host_of(p.reduced_position()), v = host_of(p.velocity()), f = host_of(p.force());
-  auto theta = host_of(p.rotation()), omega = host_of(p.angular_velocity()), d = host_of(p.diameter());
-  auto m = host_of(p.mass()), inertia = host_of(p.inertia()), torque = host_of(p.torque());
-  for (int k = 0; k < n; ++k) {
-    out.sx[k] = s(k, 0);
-    out.sy[k] = s(k, 1);
-    out.vx[k] = v(k, 0);
-    out.vy[k] = v(k, 1);
-    out.fx[k] = f(k, 0);
-    out.fy[k] = f(k, 1);
-    out.theta[k] = theta(k);
-    out.omega[k] = omega(k);
-    out.diameter[k] = d(k);
-    out.mass[k] = m(k);
-    out.inertia[k] = inertia(k);
-    out.torque[k] = torque(k);
-  }
+  for_each_disk_array(p, [&](const auto& view, const auto& columns) {
+    const auto host = host_of(view);
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      for (int k = 0; k < n; ++k) (out.*columns[c])[k] = element(host, k, c);
+  });
   return out;
 }
 
 void copy_to_device(const ParticleSnapshot& in, Particles& p) {
+  require_equal_columns(in, "particle");
   const int n = in.size();
   if (p.size() != n) p.resize(n);
-  auto s = Kokkos::create_mirror_view(p.reduced_position()), v = Kokkos::create_mirror_view(p.velocity());
-  auto f = Kokkos::create_mirror_view(p.force());
-  auto theta = Kokkos::create_mirror_view(p.rotation()), omega = Kokkos::create_mirror_view(p.angular_velocity());
-  auto d = Kokkos::create_mirror_view(p.diameter()), m = Kokkos::create_mirror_view(p.mass());
-  auto inertia = Kokkos::create_mirror_view(p.inertia()), torque = Kokkos::create_mirror_view(p.torque());
-  for (int k = 0; k < n; ++k) {
-    s(k, 0) = in.sx[k];
-    s(k, 1) = in.sy[k];
-    v(k, 0) = in.vx[k];
-    v(k, 1) = in.vy[k];
-    f(k, 0) = in.fx[k];
-    f(k, 1) = in.fy[k];
-    theta(k) = in.theta[k];
-    omega(k) = in.omega[k];
-    d(k) = in.diameter[k];
-    m(k) = in.mass[k];
-    inertia(k) = in.inertia[k];
-    torque(k) = in.torque[k];
-  }
-  Kokkos::deep_copy(p.reduced_position(), s);
-  Kokkos::deep_copy(p.velocity(), v);
-  Kokkos::deep_copy(p.force(), f);
-  Kokkos::deep_copy(p.rotation(), theta);
-  Kokkos::deep_copy(p.angular_velocity(), omega);
-  Kokkos::deep_copy(p.diameter(), d);
-  Kokkos::deep_copy(p.mass(), m);
-  Kokkos::deep_copy(p.inertia(), inertia);
-  Kokkos::deep_copy(p.torque(), torque);
+  for_each_disk_array(p, [&](const auto& view, const auto& columns) {
+    const auto host = Kokkos::create_mirror_view(view);
+    for (std::size_t c = 0; c < columns.size(); ++c)
+      for (int k = 0; k < n; ++k) element(host, k, c) = (in.*columns[c])[k];
+    Kokkos::deep_copy(view, host);
+  });
   pack_kinematics(p);
 }
 
 ContactSnapshot copy_to_host(const Contacts& c) {
+  const auto state = host_of(c.state());
+  std::vector<int> interacting;
+  for (int p = 0; p < c.size(); ++p)
+    if (state(p) != kNoInteraction) interacting.push_back(p);
   ContactSnapshot out;
-  auto i = host_of(c.first_index());
-  auto j = host_of(c.second_index());
-  auto state = host_of(c.state());
-  auto fn = host_of(c.normal_force());
-  auto ft = host_of(c.tangential_force());
-  auto g = host_of(c.rolling_moment());
-  for (int p = 0; p < c.size(); ++p) {
-    if (state(p) == kNoInteraction) continue;
-    out.i.push_back(i(p));
-    out.j.push_back(j(p));
-    out.state.push_back(state(p));
-    out.normal_force.push_back(fn(p));
-    out.tangential_force.push_back(ft(p));
-    out.rolling_moment.push_back(g(p));
-  }
+  for_each_pair_array(c, [&](const auto& view, auto column) {
+    const auto host = host_of(view);
+    auto& values = out.*column;
+    values.reserve(interacting.size());
+    for (int p : interacting) values.push_back(host(p));
+  });
   return out;
 }
 
 void copy_to_device(const ContactSnapshot& in, int n_particles, Contacts& c) {
+  require_equal_columns(in, "contact");
   const int n_pairs = in.size();
   c.allocate(n_particles, n_pairs);
-  auto i = Kokkos::create_mirror_view(c.first_index());
-  auto j = Kokkos::create_mirror_view(c.second_index());
   auto off = Kokkos::create_mirror_view(c.first_offset());
-  auto state = Kokkos::create_mirror_view(c.state());
-  auto fn = Kokkos::create_mirror_view(c.normal_force());
-  auto ft = Kokkos::create_mirror_view(c.tangential_force());
-  auto g = Kokkos::create_mirror_view(c.rolling_moment());
   int row = 0;
   for (int p = 0; p < n_pairs; ++p) {
     if (in.i[p] < 0 || in.j[p] >= n_particles || in.i[p] >= in.j[p] ||
@@ -115,21 +116,15 @@ void copy_to_device(const ContactSnapshot& in, int n_particles, Contacts& c) {
       throw std::runtime_error("contact list is not a sorted list of pairs i < j of existing disks");
     }
     while (row <= in.i[p]) off(row++) = p;
-    i(p) = in.i[p];
-    j(p) = in.j[p];
-    state(p) = in.state[p];
-    fn(p) = in.normal_force[p];
-    ft(p) = in.tangential_force[p];
-    g(p) = in.rolling_moment[p];
   }
   while (row <= n_particles) off(row++) = n_pairs;
-  Kokkos::deep_copy(c.first_index(), i);
-  Kokkos::deep_copy(c.second_index(), j);
   Kokkos::deep_copy(c.first_offset(), off);
-  Kokkos::deep_copy(c.state(), state);
-  Kokkos::deep_copy(c.normal_force(), fn);
-  Kokkos::deep_copy(c.tangential_force(), ft);
-  Kokkos::deep_copy(c.rolling_moment(), g);
+  for_each_pair_array(c, [&](const auto& view, auto column) {
+    const auto host = Kokkos::create_mirror_view(view);
+    const auto& values = in.*column;
+    for (int p = 0; p < n_pairs; ++p) host(p) = values[p];
+    Kokkos::deep_copy(view, host);
+  });
 }
 
 }  // namespace cohdem

@@ -53,13 +53,11 @@ ParticleSnapshot reordered(const ParticleSnapshot& p, const std::vector<int>& or
   if (int(order.size()) != p.size()) throw std::invalid_argument("reordered: order has the wrong size");
   ParticleSnapshot out;
   out.resize(p.size());
-  using Field = std::vector<double> ParticleSnapshot::*;
-  for (Field f : {&ParticleSnapshot::sx, &ParticleSnapshot::sy, &ParticleSnapshot::vx, &ParticleSnapshot::vy,
-                  &ParticleSnapshot::theta, &ParticleSnapshot::omega, &ParticleSnapshot::diameter,
-                  &ParticleSnapshot::mass, &ParticleSnapshot::inertia, &ParticleSnapshot::fx, &ParticleSnapshot::fy,
-                  &ParticleSnapshot::torque}) {
-    for (int k = 0; k < p.size(); ++k) (out.*f)[k] = (p.*f)[order[k]];
-  }
+  ParticleSnapshot::for_each_column([&](const auto& column) {  // every column travels with its disk
+    const auto& from = p.*column.values;
+    auto& to = out.*column.values;
+    for (int k = 0; k < p.size(); ++k) to[k] = from[order[k]];
+  });
   return out;
 }
 

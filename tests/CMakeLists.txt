@@ -44,6 +44,8 @@ set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "deter
 
 if(NOT COHDEM_CUDA)
   cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_host cohdem::hdf5)
+  # The field tables drive every list of the fields (copies, run file, order, watchdog, digest).
+  cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_host cohdem::hdf5)
   # Host-layer tests.
   cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_host)
   cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_host)

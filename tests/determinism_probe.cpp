@@ -2,28 +2,11 @@
 // state: ctest compares the digests of 1- and 2-thread runs, which must be bitwise equal.
 #include <Kokkos_Core.hpp>
 
-#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 
 #include "lattice_gas.hpp"
-
-namespace {
-
-std::uint64_t digest(const cohdem::ParticleSnapshot& s) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over the bytes of every array
-  for (const auto* a : {&s.sx, &s.sy, &s.vx, &s.vy, &s.theta, &s.omega, &s.fx, &s.fy, &s.torque}) {
-    for (double x : *a) {
-      unsigned char b[sizeof(double)];
-      std::memcpy(b, &x, sizeof x);
-      for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-    }
-  }
-  return h;
-}
-
-}  // namespace
+#include "state_digest.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -54,7 +37,7 @@ int main(int argc, char** argv) {
     cell = after;
   }
   std::ofstream out(argv[1]);
-  out << std::hex << digest(copy_to_host(core.particles())) << " " << std::hexfloat << virial << "\n";
+  out << std::hex << test::digest(copy_to_host(core.particles())) << " " << std::hexfloat << virial << "\n";
   std::printf("threads=%d digest written to %s\n", ExecSpace().concurrency(), argv[1]);
   return 0;
 }

@@ -11,9 +11,10 @@
 namespace cohdem::test {
 namespace {
 
-void expect_same_bits(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+template <class T>
+void expect_same_bits(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
   ASSERT_EQ(a.size(), b.size()) << what;
-  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(double))) << what;
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(T))) << what;
 }
 
 TEST(Restart, ContinuesExactlyAsUninterruptedRun) {
@@ -49,14 +50,12 @@ timeseries_every = 100
 
   const SystemState a = straight.snapshot(), b = resumed.snapshot();
   EXPECT_GT(a.contacts.size(), 20);  // compressed enough to be a contact network
-  expect_same_bits(a.particles.sx, b.particles.sx, "sx");
-  expect_same_bits(a.particles.sy, b.particles.sy, "sy");
-  expect_same_bits(a.particles.vx, b.particles.vx, "vx");
-  expect_same_bits(a.particles.omega, b.particles.omega, "omega");
-  expect_same_bits(a.particles.fx, b.particles.fx, "fx");
-  expect_same_bits(a.particles.torque, b.particles.torque, "torque");
-  expect_same_bits(a.contacts.tangential_force, b.contacts.tangential_force, "tangential force");
-  expect_same_bits(a.contacts.rolling_moment, b.contacts.rolling_moment, "rolling moment");
+  ParticleSnapshot::for_each_column([&](const auto& column) {  // every column of either table
+    expect_same_bits(a.particles.*column.values, b.particles.*column.values, column.name);
+  });
+  ContactSnapshot::for_each_column([&](const auto& column) {
+    expect_same_bits(a.contacts.*column.values, b.contacts.*column.values, column.name);
+  });
   EXPECT_EQ(0, std::memcmp(a.cell.length, b.cell.length, sizeof a.cell.length));
   EXPECT_EQ(0, std::memcmp(a.cell.rate, b.cell.rate, sizeof a.cell.rate));
   EXPECT_EQ(a.step, b.step);

@@ -19,6 +19,7 @@
 #include <limits>
 #include <random>
 #include <thread>
+#include <type_traits>
 
 #include "host/state/finite_watchdog.hpp"
 
@@ -36,9 +37,9 @@ StateRecord make_record(int seed, int n_particles, int n_contacts) {
   StateRecord r;
   ParticleSnapshot& p = r.state.particles;
   p.resize(n_particles);
-  for (auto* a : {&p.sx, &p.sy, &p.vx, &p.vy, &p.theta, &p.omega, &p.diameter, &p.mass, &p.inertia,
-                  &p.fx, &p.fy, &p.torque})
-    for (double& x : *a) x = u(rng);
+  ParticleSnapshot::for_each_column([&](const auto& column) {  // every column of the table
+    for (auto& x : p.*column.values) x = u(rng);
+  });
   if (n_particles >= 4) {
     p.fx[0] = -0.0;
     p.fx[1] = std::numeric_limits<double>::denorm_min();
@@ -48,12 +49,16 @@ StateRecord make_record(int seed, int n_particles, int n_contacts) {
   ContactSnapshot& c = r.state.contacts;
   std::uniform_int_distribution<int> index(0, std::max(0, n_particles - 1)), state(1, 3);
   for (int k = 0; k < n_contacts; ++k) {
-    c.i.push_back(index(rng));
-    c.j.push_back(index(rng));
-    c.state.push_back((unsigned char)state(rng));
-    c.normal_force.push_back(u(rng));
-    c.tangential_force.push_back(u(rng));
-    c.rolling_moment.push_back(u(rng));
+    ContactSnapshot::for_each_column([&](const auto& column) {  // every column: disks, state bits, values
+      using T = typename std::decay_t<decltype(column)>::value_type;
+      if constexpr (std::is_same_v<T, int>) {
+        (c.*column.values).push_back(index(rng));
+      } else if constexpr (std::is_same_v<T, unsigned char>) {
+        (c.*column.values).push_back((unsigned char)state(rng));
+      } else {
+        (c.*column.values).push_back(u(rng));
+      }
+    });
   }
   r.state.cell.length[0] = 40 + u(rng);
   r.state.cell.length[1] = 40 + u(rng);
@@ -90,26 +95,12 @@ void expect_bitwise(const std::vector<T>& a, const std::vector<T>& b, const char
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 void expect_same(const StateRecord& a, const StateRecord& b) {
-  const ParticleSnapshot &p = a.state.particles, &q = b.state.particles;
-  expect_bitwise(p.sx, q.sx, "sx");
-  expect_bitwise(p.sy, q.sy, "sy");
-  expect_bitwise(p.vx, q.vx, "vx");
-  expect_bitwise(p.vy, q.vy, "vy");
-  expect_bitwise(p.theta, q.theta, "theta");
-  expect_bitwise(p.omega, q.omega, "omega");
-  expect_bitwise(p.diameter, q.diameter, "diameter");
-  expect_bitwise(p.mass, q.mass, "mass");
-  expect_bitwise(p.inertia, q.inertia, "inertia");
-  expect_bitwise(p.fx, q.fx, "fx");
-  expect_bitwise(p.fy, q.fy, "fy");
-  expect_bitwise(p.torque, q.torque, "torque");
-  const ContactSnapshot &c = a.state.contacts, &d = b.state.contacts;
-  expect_bitwise(c.i, d.i, "i");
-  expect_bitwise(c.j, d.j, "j");
-  expect_bitwise(c.state, d.state, "state");
-  expect_bitwise(c.normal_force, d.normal_force, "normal_force");
-  expect_bitwise(c.tangential_force, d.tangential_force, "tangential_force");
-  expect_bitwise(c.rolling_moment, d.rolling_moment, "rolling_moment");
+  ParticleSnapshot::for_each_column([&](const auto& column) {
+    expect_bitwise(a.state.particles.*column.values, b.state.particles.*column.values, column.name);
+  });
+  ContactSnapshot::for_each_column([&](const auto& column) {
+    expect_bitwise(a.state.contacts.*column.values, b.state.contacts.*column.values, column.name);
+  });
   for (int k = 0; k < 2; ++k) {
     EXPECT_TRUE(same_bits(a.state.cell.length[k], b.state.cell.length[k]));
     EXPECT_TRUE(same_bits(a.state.cell.rate[k], b.state.cell.rate[k]));

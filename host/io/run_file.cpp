@@ -10,6 +10,7 @@
 #include <functional>
 #include <filesystem>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "host/state/finite_watchdog.hpp"
@@ -21,21 +22,6 @@ namespace fs = std::filesystem;
 using namespace run_file_detail;
 
 namespace {
-
-using ParticleArray = std::vector<double> ParticleSnapshot::*;
-constexpr std::pair<const char*, ParticleArray> kParticleArrays[] = {
-    {"sx", &ParticleSnapshot::sx},         {"sy", &ParticleSnapshot::sy},
-    {"vx", &ParticleSnapshot::vx},         {"vy", &ParticleSnapshot::vy},
-    {"theta", &ParticleSnapshot::theta},   {"omega", &ParticleSnapshot::omega},
-    {"diameter", &ParticleSnapshot::diameter}, {"mass", &ParticleSnapshot::mass},
-    {"inertia", &ParticleSnapshot::inertia}, {"fx", &ParticleSnapshot::fx},
-    {"fy", &ParticleSnapshot::fy},         {"torque", &ParticleSnapshot::torque}};
-
-using ContactArray = std::vector<double> ContactSnapshot::*;
-constexpr std::pair<const char*, ContactArray> kContactArrays[] = {
-    {"normal_force", &ContactSnapshot::normal_force},
-    {"tangential_force", &ContactSnapshot::tangential_force},
-    {"rolling_moment", &ContactSnapshot::rolling_moment}};
 
 using SeriesField = double TimeSeriesRow::*;
 constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {
@@ -63,13 +49,47 @@ void require_equal(std::size_t n, std::size_t m, const std::string& what) {
                                 std::to_string(n) + " and " + std::to_string(m) + ")");
 }
 
+// Every column of the snapshot has the length of the first.
+template <class Snapshot>
+void check_lengths(const Snapshot& s, const std::string& what) {
+  std::size_t first = 0;
+  bool is_first = true;
+  Snapshot::for_each_column([&](const auto& column) {
+    const std::size_t n = (s.*column.values).size();
+    if (is_first) first = n;
+    is_first = false;
+    require_equal(first, n, what);
+  });
+}
+
 void check_record(const StateRecord& r) {
-  const auto& p = r.state.particles;
-  for (const auto& [name, array] : kParticleArrays) require_equal(p.sx.size(), (p.*array).size(), "particle");
-  const auto& c = r.state.contacts;
-  require_equal(c.i.size(), c.j.size(), "contact");
-  require_equal(c.i.size(), c.state.size(), "contact");
-  for (const auto& [name, array] : kContactArrays) require_equal(c.i.size(), (c.*array).size(), "contact");
+  check_lengths(r.state.particles, "particle");
+  check_lengths(r.state.contacts, "contact");
+}
+
+// One dataset per column of the snapshot (disk_fields.hpp, pair_fields.hpp), in the table's order.
+template <class Snapshot>
+void write_columns(const Io& io, hid_t group, const Snapshot& s) {
+  Snapshot::for_each_column([&](const auto& column) { write_array(io, group, column.name, s.*column.values); });
+}
+
+// The snapshot from its datasets; `what` names the arrays in the error when their lengths differ.
+template <class Snapshot>
+Snapshot read_columns(const Io& io, hid_t group, const std::string& what) {
+  Snapshot s;
+  bool equal = true;
+  std::size_t first = 0;
+  bool is_first = true;
+  Snapshot::for_each_column([&](const auto& column) {
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    auto& values = s.*column.values;
+    values = read_array<T>(io, group, column.name);
+    if (is_first) first = values.size();
+    is_first = false;
+    equal = equal && values.size() == first;
+  });
+  if (!equal) io.corrupt(what + " arrays of unequal lengths");
+  return s;
 }
 
 // Nothing non-finite is ever saved: a state or a time-series row holding a NaN or an infinity
@@ -113,12 +133,9 @@ void write_state(const Io& io, hid_t file, const StateRecord& r) {
   if (std::isfinite(r.measures.max_force))
     for (const auto& [name, field] : kMeasureFields) write_attr(io, g, name, &(r.measures.*field));
   Handle particles = create_group(io, g, "particles");
-  for (const auto& [field, array] : kParticleArrays) write_array(io, particles, field, s.particles.*array);
+  write_columns(io, particles, s.particles);
   Handle contacts = create_group(io, g, "contacts");
-  write_array(io, contacts, "i", s.contacts.i);
-  write_array(io, contacts, "j", s.contacts.j);
-  write_array(io, contacts, "state", s.contacts.state);
-  for (const auto& [field, array] : kContactArrays) write_array(io, contacts, field, s.contacts.*array);
+  write_columns(io, contacts, s.contacts);
 }
 
 void append_rows(const Io& io, hid_t file, const std::vector<TimeSeriesRow>& rows) {
@@ -355,22 +372,8 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   read_record_attributes(io, g, r);
   SystemState& s = r.state;
 
-  Handle particles = open_group(io, g, "particles");
-  for (const auto& [field, array] : kParticleArrays) {
-    s.particles.*array = read_array<double>(io, particles, field);
-    if ((s.particles.*array).size() != s.particles.sx.size())
-      io.corrupt("state " + name + ": particle arrays of unequal lengths");
-  }
-  Handle contacts = open_group(io, g, "contacts");
-  s.contacts.i = read_array<int>(io, contacts, "i");
-  s.contacts.j = read_array<int>(io, contacts, "j");
-  s.contacts.state = read_array<unsigned char>(io, contacts, "state");
-  bool equal = s.contacts.j.size() == s.contacts.i.size() && s.contacts.state.size() == s.contacts.i.size();
-  for (const auto& [field, array] : kContactArrays) {
-    s.contacts.*array = read_array<double>(io, contacts, field);
-    equal = equal && (s.contacts.*array).size() == s.contacts.i.size();
-  }
-  if (!equal) io.corrupt("state " + name + ": contact arrays of unequal lengths");
+  s.particles = read_columns<ParticleSnapshot>(io, open_group(io, g, "particles"), "state " + name + ": particle");
+  s.contacts = read_columns<ContactSnapshot>(io, open_group(io, g, "contacts"), "state " + name + ": contact");
   return r;
 }
 

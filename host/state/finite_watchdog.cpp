@@ -3,32 +3,36 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
-#include <vector>
 
 #include "kernels/snapshot.hpp"
 
 namespace cohdem {
 namespace {
 
-using ParticleArray = std::vector<double> ParticleSnapshot::*;
-// What the dynamics writes, in the order a disk's values are named; the diameter, mass and
-// inertia never change.
-constexpr std::pair<const char*, ParticleArray> kMoving[] = {
-    {"sx", &ParticleSnapshot::sx},       {"sy", &ParticleSnapshot::sy},
-    {"vx", &ParticleSnapshot::vx},       {"vy", &ParticleSnapshot::vy},
-    {"theta", &ParticleSnapshot::theta}, {"omega", &ParticleSnapshot::omega},
-    {"fx", &ParticleSnapshot::fx},       {"fy", &ParticleSnapshot::fy},
-    {"torque", &ParticleSnapshot::torque}};
-constexpr std::pair<const char*, ParticleArray> kFixed[] = {
-    {"diameter", &ParticleSnapshot::diameter}, {"mass", &ParticleSnapshot::mass},
-    {"inertia", &ParticleSnapshot::inertia}};
+// Calls f(column) for each floating-point column of the snapshot (disk_fields.hpp,
+// pair_fields.hpp) whose kEvolving flag is `evolving`. The watchdog looks first at what the
+// dynamics writes; the diameter, mass and inertia never change, and no pair field evolves.
+template <class Snapshot, class F>
+void for_each_real_column(bool evolving, F&& f) {
+  Snapshot::for_each_column([&](const auto& column) {
+    if constexpr (std::decay_t<decltype(column)>::is_floating)
+      if (column.has(kEvolving) == evolving) f(column);
+  });
+}
 
-using ContactArray = std::vector<double> ContactSnapshot::*;
-constexpr std::pair<const char*, ContactArray> kContactArrays[] = {
-    {"normal_force", &ContactSnapshot::normal_force},
-    {"tangential_force", &ContactSnapshot::tangential_force},
-    {"rolling_moment", &ContactSnapshot::rolling_moment}};
+// The first non-finite value of those columns, e.g. "particles.vx[12] = nan", or "" when all are finite.
+template <class Snapshot>
+std::string first_non_finite_in(const Snapshot& snapshot, const char* group, bool evolving) {
+  std::string found;
+  for_each_real_column<Snapshot>(evolving, [&](const auto& column) {
+    const auto& values = snapshot.*column.values;
+    for (std::size_t k = 0; k < values.size() && found.empty(); ++k)
+      if (!std::isfinite(values[k])) found = fmt::format("{}.{}[{}] = {}", group, column.name, k, values[k]);
+  });
+  return found;
+}
 
 // "disk 17 is the first of 3 disks with a non-finite value (vx = nan, fx = inf)": within one step
 // a NaN spreads from its disk to those it interacts with, so the count tells one from many.
@@ -38,12 +42,12 @@ std::string first_bad_disk(const Particles& particles) {
   std::string values;
   for (int k = 0; k < p.size(); ++k) {
     bool bad = false;
-    for (const auto& [name, array] : kMoving) {
-      const double v = (p.*array)[k];
-      if (std::isfinite(v)) continue;
+    for_each_real_column<ParticleSnapshot>(true, [&](const auto& column) {
+      const double v = (p.*column.values)[k];
+      if (std::isfinite(v)) return;
       bad = true;
-      if (first < 0 || first == k) values += fmt::format("{}{} = {}", values.empty() ? "" : ", ", name, v);
-    }
+      if (first < 0 || first == k) values += fmt::format("{}{} = {}", values.empty() ? "" : ", ", column.name, v);
+    });
     if (!bad) continue;
     if (first < 0) first = k;
     ++count;
@@ -88,19 +92,10 @@ void check_finite_start(const SystemState& state) {
 }
 
 std::string first_non_finite(const SystemState& s) {
-  auto in_particles = [&](const auto& arrays) -> std::string {
-    for (const auto& [name, array] : arrays)
-      for (std::size_t k = 0; k < (s.particles.*array).size(); ++k)
-        if (!std::isfinite((s.particles.*array)[k]))
-          return fmt::format("particles.{}[{}] = {}", name, k, (s.particles.*array)[k]);
-    return "";
-  };
-  for (const std::string& found : {in_particles(kMoving), in_particles(kFixed)})
+  for (const std::string& found : {first_non_finite_in(s.particles, "particles", true),
+                                   first_non_finite_in(s.particles, "particles", false),
+                                   first_non_finite_in(s.contacts, "contacts", false)})
     if (!found.empty()) return found;
-  for (const auto& [name, array] : kContactArrays)
-    for (std::size_t k = 0; k < (s.contacts.*array).size(); ++k)
-      if (!std::isfinite((s.contacts.*array)[k]))
-        return fmt::format("contacts.{}[{}] = {}", name, k, (s.contacts.*array)[k]);
   const std::pair<const char*, double> scalars[] = {
       {"cell_length[0]", s.cell.length[0]}, {"cell_length[1]", s.cell.length[1]},
       {"cell_rate[0]", s.cell.rate[0]},     {"cell_rate[1]", s.cell.rate[1]},
