@@ -26,4 +26,5 @@
   SCALAR(inertia, double, inertia, "mass*length^2", 0)                                           \
   /* Net force and moment of the last force evaluation: static forces plus every dashpot. */     \
   VECTOR(force, double, fx, fy, "force", kEvolving)                                              \
-  SCALAR(torque, double, torque, "force*length", kEvolving)
+  SCALAR(torque, double, torque, "force*length", kEvolving)                                      \
+  /* Every row ends in a backslash, so that a new last row is one line. */

@@ -26,4 +26,5 @@
   FIELD(normal_force, double, normal_force, "force", 0)                                          \
   /* The springs' history: tangential force and rolling moment. */                               \
   FIELD(tangential_force, double, tangential_force, "force", kHistory)                           \
-  FIELD(rolling_moment, double, rolling_moment, "force*length", kHistory)
+  FIELD(rolling_moment, double, rolling_moment, "force*length", kHistory)                        \
+  /* Every row ends in a backslash, so that a new last row is one line. */

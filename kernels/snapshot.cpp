@@ -64,6 +64,15 @@ void ParticleSnapshot::resize(int n) {
   for_each_column([&](const auto& column) { (this->*column.values).assign(n, {}); });
 }
 
+int ContactSnapshot::add_pair(int first, int second, unsigned char bits) {
+  for_each_column([&](const auto& column) { (this->*column.values).emplace_back(); });
+  const int k = size() - 1;
+  i[k] = first;
+  j[k] = second;
+  state[k] = bits;
+  return k;
+}
+
 ParticleSnapshot copy_to_host(const Particles& p) {
   ParticleSnapshot out;
   const int n = p.size();

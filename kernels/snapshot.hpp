@@ -35,6 +35,9 @@ struct ContactSnapshot {
 #undef COHDEM_PAIR_COLUMN
 
   int size() const { return int(i.size()); }
+  // Appends the pair (i, j) in `state` with every other column zero and returns its index, so
+  // that a snapshot built by hand sets only the columns it means and misses none.
+  int add_pair(int first, int second, unsigned char bits);
 
   // Calls f(column) for each column, a Column<ContactSnapshot, T>, in the order of the table.
   template <class F>

@@ -49,12 +49,9 @@ inline NeighborSettings neighbors_for(const ContactParams& p, double skin = 0.1,
 // DemCore::set_contacts.
 inline ContactSnapshot one_contact_history(double f_t, double gamma) {
   ContactSnapshot h;
-  h.i = {0};
-  h.j = {1};
-  h.state = {kContact};
-  h.normal_force = {0.0};
-  h.tangential_force = {f_t};
-  h.rolling_moment = {gamma};
+  const int q = h.add_pair(0, 1, kContact);
+  h.tangential_force[q] = f_t;
+  h.rolling_moment[q] = gamma;
   return h;
 }
 

@@ -23,12 +23,8 @@ inline SystemState disks_in_cell(double l, const std::vector<std::array<double, 
 
 // A pair (i < j, in (i, j) order) with normal force f and no history.
 inline void add_pair(SystemState& st, int i, int j, double f, unsigned char state = kContact) {
-  st.contacts.i.push_back(i);
-  st.contacts.j.push_back(j);
-  st.contacts.state.push_back(state);
-  st.contacts.normal_force.push_back(f);
-  st.contacts.tangential_force.push_back(0);
-  st.contacts.rolling_moment.push_back(0);
+  const int q = st.contacts.add_pair(i, j, state);
+  st.contacts.normal_force[q] = f;
 }
 
 }  // namespace cohdem::test

@@ -111,12 +111,10 @@ KernelResult run_kernels(const GoldenCase& c, PairLoop loop) {
 
   ContactSnapshot cs;
   for (const GoldenPair& p : c.pairs) {
-    cs.i.push_back(p.i);
-    cs.j.push_back(p.j);
-    cs.state.push_back(kContact);  // not read by the kernel: the history and geometry decide
-    cs.normal_force.push_back(0.0);
-    cs.tangential_force.push_back(p.f_t);
-    cs.rolling_moment.push_back(p.gamma);
+    // The state is not read by the kernel: the history and geometry decide.
+    const int q = cs.add_pair(p.i, p.j, kContact);
+    cs.tangential_force[q] = p.f_t;
+    cs.rolling_moment[q] = p.gamma;
   }
   Contacts contacts;
   copy_to_device(cs, n, contacts);

@@ -18,6 +18,7 @@
 
 #include "host/io/run_file.hpp"
 #include "host/state/finite_watchdog.hpp"
+#include "kernels/contact_law.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/spatial_order.hpp"
 #include "state_digest.hpp"
@@ -136,6 +137,22 @@ TEST_F(FieldTables, NamesAreUniqueAndUnitsGiven) {
   });
   // copy_to_device and the neighbor list read the keys by these names.
   EXPECT_EQ(keys, (std::vector<std::string>{"i", "j"}));
+}
+
+TEST_F(FieldTables, AddedPairHasEveryColumn) {
+  ContactSnapshot s = tagged_pairs(3);
+  const int k = s.add_pair(4, 7, kSliding);
+  ASSERT_EQ(k, 2);
+  ContactSnapshot::for_each_column([&](const auto& column) {
+    const auto& values = s.*column.values;
+    ASSERT_EQ(int(values.size()), 3) << column.name;
+    if (!column.has(kKey) && std::string(column.name) != "state") {
+      EXPECT_EQ(values[k], 0) << column.name;
+    }
+  });
+  EXPECT_EQ(s.i[k], 4);
+  EXPECT_EQ(s.j[k], 7);
+  EXPECT_EQ(s.state[k], kSliding);
 }
 
 TEST_F(FieldTables, DeviceCopiesCarryEveryColumn) {

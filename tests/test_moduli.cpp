@@ -56,12 +56,8 @@ SystemState disks_in_contact(const std::vector<double>& sx, const std::vector<do
       cell.separation(sx[i], sy[i], sx[j], sy[j], rx, ry);
       const double h = std::hypot(rx, ry) - 0.5 * (d[i] + d[j]);
       if (h >= 0) continue;
-      st.contacts.i.push_back(i);
-      st.contacts.j.push_back(j);
-      st.contacts.state.push_back(kContact);
-      st.contacts.normal_force.push_back(-p.k_n * h - p.f0);
-      st.contacts.tangential_force.push_back(0.0);
-      st.contacts.rolling_moment.push_back(0.0);
+      const int q = st.contacts.add_pair(i, j, kContact);
+      st.contacts.normal_force[q] = -p.k_n * h - p.f0;
     }
   }
   return st;

@@ -68,12 +68,9 @@ PairSystem pair_system(const LoopCase& c) {
       if (rx * rx + ry * ry > 1.5 * 1.5) continue;
       const double overlap = std::max(0.0, 0.5 * (s.particles.diameter[i] + s.particles.diameter[j]) - std::sqrt(rx * rx + ry * ry));
       const double f_limit = s.params.k_n * overlap;
-      s.contacts.i.push_back(i);
-      s.contacts.j.push_back(j);
-      s.contacts.state.push_back(kContact);
-      s.contacts.normal_force.push_back(0.0);
-      s.contacts.tangential_force.push_back(1.2 * s.params.mu * f_limit * u(rng));
-      s.contacts.rolling_moment.push_back(1.2 * s.params.mu_r * f_limit * u(rng));
+      const int q = s.contacts.add_pair(i, j, kContact);
+      s.contacts.tangential_force[q] = 1.2 * s.params.mu * f_limit * u(rng);
+      s.contacts.rolling_moment[q] = 1.2 * s.params.mu_r * f_limit * u(rng);
     }
   }
   return s;
