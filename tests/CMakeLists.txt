@@ -52,6 +52,8 @@ if(NOT COHDEM_CUDA)
   add_test(NAME include_layers_catches COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_fails.sh
            ${PROJECT_SOURCE_DIR})
   cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_io cohdem::hdf5)
+  # The field tables drive every list of the fields (copies, run file, order, watchdog, digest).
+  cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_io cohdem::hdf5)
   # Host-layer tests.
   cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_protocol)
   cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
