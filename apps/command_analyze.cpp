@@ -42,33 +42,38 @@ std::string errors_from(int replicates, const char* what) {
 
 void print_run(const std::string& path, const RunAnalysis& a) {
   fmt::print("{}: {} equilibrium states\n", path, a.states.size());
-  fmt::print("{:>5} {:<26} {:>9} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6} {:>6} {:>6} {:>9} {:>9} {:>15} {:>7} {:>13} "
-             "{:>11} {:>7}\n",
-             "state", "label", a.pressure_name, "Phi", "z", "z+", "z-", "z0", "dist", "x22", "x0", "z*", "<F_N>",
-             "7piaP/9zF", "kept/lost/new", "Phi_m", "d_F", "xi", "xi'");
+  fmt::print(
+      "{:>5} {:<26} {:>9} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6} {:>6} {:>6} {:>9} {:>9} {:>15} {:>7} {:>13} "
+      "{:>11} {:>7}\n",
+      "state", "label", a.pressure_name, "Phi", "z", "z+", "z-", "z0", "dist", "x22", "x0", "z*", "<F_N>", "7piaP/9zF",
+      "kept/lost/new", "Phi_m", "d_F", "xi", "xi'");
   for (std::size_t q = 0; q < a.states.size(); ++q) {
     const auto& [k, s] = a.states[q];
     const auto& f = s.density.fit;
-    fmt::print("{:>5} {:<26} {:>9.4g} {:>7.4f} {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f} {:>5} {:>6.3f} {:>6.3f} {:>6.3f} "
-               "{:>9.4g} {:>9.4g} {:>15} {:>7.4f} {:>13} {:>11} {:>7.3g}\n",
-               k, a.labels[q], s.pressure_reduced, s.summary.phi, s.summary.z, s.summary.z_plus, s.summary.z_minus,
-               s.summary.z_zero, s.summary.distant, s.x22, s.x0, s.z_star, s.mean_fn, s.mean_fn_predicted,
-               s.changes.maintained < 0 ? std::string("-")
-                                        : fmt::format("{}/{}/{}", s.changes.maintained, s.changes.destroyed, s.changes.created),
-               s.density.phi_mesh, std::isnan(f.d_f) ? std::string("-") : fmt::format("{:.3f}+-{:.3f}", f.d_f, f.d_f_error),
-               std::isnan(f.xi) ? std::string("-") : fmt::format("{:.3g}+-{:.2g}", f.xi, f.xi_error), s.density.pores.xi_prime);
+    fmt::print(
+        "{:>5} {:<26} {:>9.4g} {:>7.4f} {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f} {:>5} {:>6.3f} {:>6.3f} {:>6.3f} "
+        "{:>9.4g} {:>9.4g} {:>15} {:>7.4f} {:>13} {:>11} {:>7.3g}\n",
+        k, a.labels[q], s.pressure_reduced, s.summary.phi, s.summary.z, s.summary.z_plus, s.summary.z_minus,
+        s.summary.z_zero, s.summary.distant, s.x22, s.x0, s.z_star, s.mean_fn, s.mean_fn_predicted,
+        s.changes.maintained < 0
+            ? std::string("-")
+            : fmt::format("{}/{}/{}", s.changes.maintained, s.changes.destroyed, s.changes.created),
+        s.density.phi_mesh, std::isnan(f.d_f) ? std::string("-") : fmt::format("{:.3f}+-{:.3f}", f.d_f, f.d_f_error),
+        std::isnan(f.xi) ? std::string("-") : fmt::format("{:.3g}+-{:.2g}", f.xi, f.xi_error),
+        s.density.pores.xi_prime);
   }
   const ConsolidationFit& c = a.fit;
   const std::string p = a.pressure_name.substr(0, 1);
   if (c.points == 0) {
     fmt::print("consolidation fit: too few compression states (it needs at least {})\n", kConsolidationMinimumPoints);
   } else {
-    fmt::print("consolidation fit ({} states from {}0 = {}, Phi0 = {}{}): lambda = {}, Phi_M = {}, alpha = {}, "
-               "{}1 = {:.4g}, slope below {}0 = {:.4f}, rms(1/Phi) = {:.2g}; {}\n",
-               c.points, p, with_error(c.p0, c.p0_error, "{:.4g}", "{:.2g}"), with_error(c.phi0, c.phi0_error, "{:.4f}"),
-               c.converged ? "" : ", NOT converged", with_error(c.lambda, c.lambda_error, "{:.5f}"),
-               with_error(c.phi_m, c.phi_m_error, "{:.5f}"), with_error(c.alpha, c.alpha_error, "{:.4f}"), p, c.p1, p,
-               c.regime_i_slope, c.rms, errors_from(c.replicates, ""));
+    fmt::print(
+        "consolidation fit ({} states from {}0 = {}, Phi0 = {}{}): lambda = {}, Phi_M = {}, alpha = {}, "
+        "{}1 = {:.4g}, slope below {}0 = {:.4f}, rms(1/Phi) = {:.2g}; {}\n",
+        c.points, p, with_error(c.p0, c.p0_error, "{:.4g}", "{:.2g}"), with_error(c.phi0, c.phi0_error, "{:.4f}"),
+        c.converged ? "" : ", NOT converged", with_error(c.lambda, c.lambda_error, "{:.5f}"),
+        with_error(c.phi_m, c.phi_m_error, "{:.5f}"), with_error(c.alpha, c.alpha_error, "{:.4f}"), p, c.p1, p,
+        c.regime_i_slope, c.rms, errors_from(c.replicates, ""));
   }
 }
 
@@ -78,11 +83,12 @@ void print_joint_fit(const std::vector<RunAnalysis>& runs, int replicates) {
   const JointConsolidationFit j = fit_consolidation_jointly(curves, {replicates});
   if (j.runs < 2) return;
   const std::string p = runs.front().pressure_name.substr(0, 1);
-  fmt::print("  joint fit of {} runs ({}0 shared, each run its own Phi0{}): lambda = {}, Phi_M = {}, alpha = {}, "
-             "{}0 = {}, rms(1/Phi) = {:.2g}; {}\n",
-             j.runs, p, j.converged ? "" : ", NOT converged", with_error(j.lambda, j.lambda_error, "{:.5f}"),
-             with_error(j.phi_m, j.phi_m_error, "{:.5f}"), with_error(j.alpha, j.alpha_error, "{:.4f}"), p,
-             with_error(j.p0, j.p0_error, "{:.4g}", "{:.2g}"), j.rms, errors_from(j.replicates, " of the runs"));
+  fmt::print(
+      "  joint fit of {} runs ({}0 shared, each run its own Phi0{}): lambda = {}, Phi_M = {}, alpha = {}, "
+      "{}0 = {}, rms(1/Phi) = {:.2g}; {}\n",
+      j.runs, p, j.converged ? "" : ", NOT converged", with_error(j.lambda, j.lambda_error, "{:.5f}"),
+      with_error(j.phi_m, j.phi_m_error, "{:.5f}"), with_error(j.alpha, j.alpha_error, "{:.4f}"), p,
+      with_error(j.p0, j.p0_error, "{:.4g}", "{:.2g}"), j.rms, errors_from(j.replicates, " of the runs"));
 }
 
 // One fitted parameter of every fitted run.
@@ -109,9 +115,10 @@ int analyze_command(const AnalyzeOptionsCli& o) {
       const std::string p = runs.front().pressure_name.substr(0, 1);
       fmt::print("campaign of {} fitted runs:\n", fits);
       print_joint_fit(runs, o.bootstrap);
-      fmt::print("  the runs' own fits: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, "
-                 "{}0 = {:.4g} +- {:.2g} (mean +- sample-to-sample standard deviation)\n",
-                 l, dl, m, dm, al, dal, p, p0, dp0);
+      fmt::print(
+          "  the runs' own fits: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, "
+          "{}0 = {:.4g} +- {:.2g} (mean +- sample-to-sample standard deviation)\n",
+          l, dl, m, dm, al, dal, p, p0, dp0);
     } else if (runs.size() > 1) {
       fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
     }

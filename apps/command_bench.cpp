@@ -60,17 +60,20 @@ int run_child(const BenchOptions& o) {
 
 // Each measurement in a child process (`self` is this program), one table row each.
 int run_children(const BenchOptions& o, const std::string& self) {
-  fmt::print("cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
-             "skin 0.1 a, local damping {}, backend {}, pair loop {}\n", o.steps, o.repeats, o.local_damping,
-             ExecSpace::name(), pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");
+  fmt::print(
+      "cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
+      "skin 0.1 a, local damping {}, backend {}, pair loop {}\n",
+      o.steps, o.repeats, o.local_damping, ExecSpace::name(),
+      pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");
   fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
              "particle-steps/s", "median", "rebuilds", "z", "pairs");
   std::map<std::pair<std::string, int>, std::map<int, double>> rate;
   for (const std::string& state : o.states) {
     for (const int n : o.sizes) {
       for (const int th : o.thread_counts) {
-        std::string cmd = fmt::format("'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
-                                      self, th, n, state, o.steps, o.repeats, o.local_damping);
+        std::string cmd = fmt::format(
+            "'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
+            self, th, n, state, o.steps, o.repeats, o.local_damping);
         cmd += fmt::format(" --data '{}'", o.data_dir);
         if (o.scalar_pairs) cmd += " --scalar-pairs";
         FILE* pipe = popen(cmd.c_str(), "r");
@@ -91,8 +94,8 @@ int run_children(const BenchOptions& o, const std::string& self) {
         double seconds, ps, median, z;
         in >> st >> nn >> threads >> steps >> seconds >> ps >> median >> rebuilds >> z >> pairs;
         rate[{state, n}][threads] = ps;
-        fmt::print("{:>11} {:>6} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, threads, seconds, ps,
-                   median, rebuilds, z, pairs);
+        fmt::print("{:>11} {:>6} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, threads, seconds,
+                   ps, median, rebuilds, z, pairs);
         std::fflush(stdout);
       }
     }
@@ -141,7 +144,8 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
 #if defined(COHDEM_WITH_HOST)
   CLI::Option* moduli =
       cmd->add_flag("--moduli", o->moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
-  cmd->add_option("--moduli-sizes", o->moduli_sizes, "comma-separated N of the moduli benchmark "
+  cmd->add_option("--moduli-sizes", o->moduli_sizes,
+                  "comma-separated N of the moduli benchmark "
                   "(peer states; 98784 and 113400: the 10976 one tiled 3 x 3, the 1400 one 9 x 9)")
       ->delimiter(',')
       ->capture_default_str()

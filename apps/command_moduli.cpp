@@ -8,8 +8,8 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "host/io/run_file.hpp"
 #include "host/elastic/state_moduli.hpp"
+#include "host/io/run_file.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -23,19 +23,20 @@ struct ModuliOptionsCli {
 };
 
 void print_header() {
-  fmt::print("{:>5} {:<26} {:>9} {:>8} {:>6} {:>6} {:>7} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} "
-             "{:>8}\n",
-             "state", "label", "P", "Phi", "z", "stable", "elastic", "B", "G", "C12", "B_voigt", "G_voigt",
-             "B_reuss", "Z2", "f95", "bonds", "seconds");
+  fmt::print(
+      "{:>5} {:<26} {:>9} {:>8} {:>6} {:>6} {:>7} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>11} {:>9} {:>6} "
+      "{:>8}\n",
+      "state", "label", "P", "Phi", "z", "stable", "elastic", "B", "G", "C12", "B_voigt", "G_voigt", "B_reuss", "Z2",
+      "f95", "bonds", "seconds");
 }
 
 void print_row(int k, const StateRecord& r, const ModuliResult& m) {
   const double seconds = m.assembly_seconds + m.factorization_seconds + m.solve_seconds;
-  fmt::print("{:>5} {:<26} {:>9.3g} {:>8.5f} {:>6.3f} {:>6} {:>7} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} "
-             "{:>11.5g} {:>11.4g} {:>9.4f} {:>6} {:>8.3f}\n",
-             k, r.label, r.state.pressure, r.summary.phi, r.summary.z, m.stable ? "yes" : "NO",
-             m.elastic ? "yes" : "no", m.bulk, m.shear, m.c12, m.bulk_voigt, m.shear_voigt, m.bulk_reuss, m.z2,
-             m.energy_fraction_95, m.bonds, seconds);
+  fmt::print(
+      "{:>5} {:<26} {:>9.3g} {:>8.5f} {:>6.3f} {:>6} {:>7} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} {:>11.5g} "
+      "{:>11.5g} {:>11.4g} {:>9.4f} {:>6} {:>8.3f}\n",
+      k, r.label, r.state.pressure, r.summary.phi, r.summary.z, m.stable ? "yes" : "NO", m.elastic ? "yes" : "no",
+      m.bulk, m.shear, m.c12, m.bulk_voigt, m.shear_voigt, m.bulk_reuss, m.z2, m.energy_fraction_95, m.bonds, seconds);
   if (!m.stable)
     fmt::print("      unstable: the factorization failed at column {} ({}); no moduli\n", m.failed_column,
                m.failed_dof);
@@ -95,8 +96,7 @@ Subcommand add_moduli_command(CLI::App& app, const GlobalOptions& global) {
   cmd->add_option("file", o->file, "run file (HDF5); the results are written into it")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--state", o->state, "one state (index; default: every equilibrium state)")
-      ->check(whole_index());
+  cmd->add_option("--state", o->state, "one state (index; default: every equilibrium state)")->check(whole_index());
   cmd->add_flag("--geometric", o->geometric, "include the geometric terms of the pre-existing forces");
   cmd->add_option("--pivot-tolerance", o->pivot_tolerance,
                   "a Cholesky pivot below this fraction of its diagonal entry means a zero mode")

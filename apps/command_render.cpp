@@ -35,7 +35,8 @@ int render_command(const RenderOptionsCli& o) {
       for (int k = 0; k < n - (o.kind == "displacements" ? 1 : 0); ++k) states.push_back(k);
     } else {
       const int k = o.state >= 0 ? o.state : n - 1;
-      if (k >= n) throw std::out_of_range(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, k, n - 1));
+      if (k >= n)
+        throw std::out_of_range(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, k, n - 1));
       states.push_back(k);
     }
     PictureRequest request;
@@ -51,7 +52,8 @@ int render_command(const RenderOptionsCli& o) {
     request.samples = o.samples;
     for (int k : states) {
       if (request.kind == PictureKind::increments && !RunFile::has_moduli(o.file, k)) {
-        if (!o.all) throw std::runtime_error(fmt::format("{}: state {} has no moduli (run `cohdem moduli` on it)", o.file, k));
+        if (!o.all)
+          throw std::runtime_error(fmt::format("{}: state {} has no moduli (run `cohdem moduli` on it)", o.file, k));
         continue;
       }
       const std::string png = o.all ? numbered_picture(o.output, k) : o.output;
@@ -74,7 +76,8 @@ Subcommand add_render_command(CLI::App& app) {
   cmd->add_option("-o,--output", o->output, "PNG file (with --all: OUT_NNNNN.png)")->required()->check(file_to_write());
   CLI::Option* state = cmd->add_option("--state", o->state, "state index (default: the last)")->check(whole_index());
   cmd->add_flag("--all", o->all, "every state, as a numbered sequence")->excludes(state);
-  cmd->add_option("--kind", o->kind, "network (forces), displacements (to the next state), increments "
+  cmd->add_option("--kind", o->kind,
+                  "network (forces), displacements (to the next state), increments "
                   "(elastic response, needs cohdem moduli)")
       ->capture_default_str()
       ->check(CLI::IsMember({"network", "displacements", "increments"}));

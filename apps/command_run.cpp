@@ -14,13 +14,13 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
-#include "state_observers.hpp"
 #include "host/dynamics/remaining_time.hpp"
-#include "host/protocol/campaign.hpp"
-#include "host/state/finite_watchdog.hpp"
 #include "host/io/run_file.hpp"
+#include "host/protocol/campaign.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
+#include "host/state/finite_watchdog.hpp"
+#include "state_observers.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -34,8 +34,8 @@ struct RunOptions {
 // "force, kinetic": the criteria of MODEL.md section 5 that did not hold at the end of the budget.
 std::string unmet_criteria(const EquilibriumFlags& c) {
   std::string out;
-  for (const auto& [held, name] : {std::pair{c.force, "force"}, {c.moment, "moment"}, {c.stress, "stress"},
-                                   {c.kinetic, "kinetic"}})
+  for (const auto& [held, name] :
+       {std::pair{c.force, "force"}, {c.moment, "moment"}, {c.stress, "stress"}, {c.kinetic, "kinetic"}})
     if (!held) out += (out.empty() ? "" : ", ") + std::string(name);
   // The budget can end between two checks, on a step where all of them hold.
   return out.empty() ? "none at the last step, which was not a check" : out;
@@ -53,17 +53,20 @@ std::string aids_line(const Scene& s) {
   const NumericsSpec& n = s.numerics;
   std::string out;
   if (n.local_damping <= 0.0) {
-    out = "none: Newton's equations with the model's law (the reference of docs/ACCURACY.md; for type 1 with "
-          "rolling resistance and type 2, relaxations can ring for thousands of T0)";
+    out =
+        "none: Newton's equations with the model's law (the reference of docs/ACCURACY.md; for type 1 with "
+        "rolling resistance and type 2, relaxations can ring for thousands of T0)";
   } else if (n.local_damping_settle_time > 0.0) {
-    out = fmt::format("local damping {} once the contacts have held for {} T0; measured at the shipped 0.3 and 5 T0 "
-                      "(docs/ACCURACY.md, N = 1400): Phi as the undamped dynamics, z within 0.004 but for type 1 "
-                      "without rolling resistance (0.041 +- 0.010 lower, z0 0.08 higher)",
-                      n.local_damping, n.local_damping_settle_time);
+    out = fmt::format(
+        "local damping {} once the contacts have held for {} T0; measured at the shipped 0.3 and 5 T0 "
+        "(docs/ACCURACY.md, N = 1400): Phi as the undamped dynamics, z within 0.004 but for type 1 "
+        "without rolling resistance (0.041 +- 0.010 lower, z0 0.08 higher)",
+        n.local_damping, n.local_damping_settle_time);
   } else {
-    out = fmt::format("local damping {} from the start of each relaxation: measured to bias the states "
-                      "(docs/ACCURACY.md: Phi 0.014 to 0.05 below the undamped dynamics at the first state)",
-                      n.local_damping);
+    out = fmt::format(
+        "local damping {} from the start of each relaxation: measured to bias the states "
+        "(docs/ACCURACY.md: Phi 0.014 to 0.05 below the undamped dynamics at the first state)",
+        n.local_damping);
   }
   if (s.material.tangential_damping > 0.0 || s.material.rolling_damping > 0.0) {
     out += "; optional dashpots on (not the model's law; Phi +0.005 +- 0.002 for type 1)";
@@ -76,25 +79,26 @@ void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   fmt::print("scene {}: {} sample(s) of N = {} ({}; seeds {} to {}), Phi_I = {}\n", s.source, samples.size(),
              s.sample.n, type_list(s), s.sample.seed, s.sample.seed + s.sample.samples - 1, s.sample.phi);
   if (c.f0 > 0) {
-    fmt::print("  material: kappa = a K_N/F0 = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {} (zeta {:.4f}), "
-               "D0/a = {:.3g}, K_R/(K_N a^2) = {:.3g}, mu_R/a = {:.3g}\n",
-               s.grains.d_max * c.k_n / c.f0, c.k_t / c.k_n, c.mu, s.material.e_n, c.zeta,
-               c.d0 / s.grains.d_max, c.k_r / (c.k_n * s.grains.d_max * s.grains.d_max), c.mu_r / s.grains.d_max);
+    fmt::print(
+        "  material: kappa = a K_N/F0 = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {} (zeta {:.4f}), "
+        "D0/a = {:.3g}, K_R/(K_N a^2) = {:.3g}, mu_R/a = {:.3g}\n",
+        s.grains.d_max * c.k_n / c.f0, c.k_t / c.k_n, c.mu, s.material.e_n, c.zeta, c.d0 / s.grains.d_max,
+        c.k_r / (c.k_n * s.grains.d_max * s.grains.d_max), c.mu_r / s.grains.d_max);
   } else {
-    fmt::print("  material: cohesionless, K_N = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {}, mu_R/a = {:.3g}\n",
-               c.k_n, c.k_t / c.k_n, c.mu, s.material.e_n, c.mu_r / s.grains.d_max);
+    fmt::print("  material: cohesionless, K_N = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {}, mu_R/a = {:.3g}\n", c.k_n,
+               c.k_t / c.k_n, c.mu, s.material.e_n, c.mu_r / s.grains.d_max);
   }
   for (SampleType t : s.sample.types) {
     const std::vector<Stage> plan = sample_plan(s, t);
-    fmt::print("  {}: {} states: {} ... {}\n", sample_type_name(t), plan.size(),
-               plan[first_program_stage(plan)].label, plan.back().label);
+    fmt::print("  {}: {} states: {} ... {}\n", sample_type_name(t), plan.size(), plan[first_program_stage(plan)].label,
+               plan.back().label);
   }
   fmt::print("  program: {} = {:.4g} to {:.4g}, {} steps per decade{}, budget {} T0 per state\n", s.pressure_name(),
              s.reduced_pressure(s.program.pressure), s.reduced_pressure(s.program.max_pressure),
              s.program.steps_per_decade, s.program.decompress ? ", then back down" : "", s.program.max_time);
   fmt::print("  numerics: dt = {:.4g} ({} sqrt(m_min/K_N); stability estimate {:.3g}), I_a = {}, skin {} a\n",
-             s.time_step(), s.numerics.dt_fraction, stable_dt_fraction(s.material, s.grains),
-             s.numerics.inertia_number, s.numerics.skin);
+             s.time_step(), s.numerics.dt_fraction, stable_dt_fraction(s.material, s.grains), s.numerics.inertia_number,
+             s.numerics.skin);
   fmt::print("  aids: {}\n", aids_line(s));
   fmt::print("  output: {}/\n", s.output.directory);
 }
@@ -146,15 +150,16 @@ int run_command(const RunOptions& options) {
       int stages_run = 0;
       const std::string path = sample_file(scene, id);
       const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
-      if (saved > 0 && saved < int(plans.at(id.type).size())) fmt::print("{}: resumed from state {}\n", path, saved - 1);
+      if (saved > 0 && saved < int(plans.at(id.type).size()))
+        fmt::print("{}: resumed from state {}\n", path, saved - 1);
       clock.done = done_before + dynamic_stages(id.type, saved);
       SampleCallbacks cb;
       cb.progress_seconds = scene.output.progress_seconds;
       cb.observers = scene_observers(scene);
       cb.progress = [&](const StageProgress& p) {
-        std::string what = p.clusters >= 0 ? fmt::format("{} clusters", p.clusters)
-                                           : fmt::format("{} = {:.4g}", scene.pressure_name(),
-                                                         scene.reduced_pressure(p.pressure));
+        std::string what = p.clusters >= 0
+                               ? fmt::format("{} clusters", p.clusters)
+                               : fmt::format("{} = {:.4g}", scene.pressure_name(), scene.reduced_pressure(p.pressure));
         fmt::print(stderr,
                    "[run] sample {}/{} {} | state {}/{} {} | t = {:.4g} T0 | {} | Phi = {:.4f} | KE/grain = {:.3g} | "
                    "unbalance = {:.3g} | state: {} elapsed, at most {} left | campaign: about {} left\n",
@@ -169,11 +174,12 @@ int run_command(const RunOptions& options) {
           clock.seconds_here += r.wall_seconds;
         }
         const StateSummary& s = r.summary;
-        fmt::print("{} state {} {}: {} after {:.4g} T0 ({:.1f} s): Phi = {:.5f}, z = {:.4f} (z+ {:.3f}, z- {:.3f}, "
-                   "z0 {:.3f}), {} distant pairs\n",
-                   name, r.stage, st.label, r.equilibrated ? "done" : "GOAL MISSED",
-                   r.stage_time / scene.inertial_time_at(st.pressure), r.wall_seconds, s.phi, s.z, s.z_plus,
-                   s.z_minus, s.z_zero, s.distant);
+        fmt::print(
+            "{} state {} {}: {} after {:.4g} T0 ({:.1f} s): Phi = {:.5f}, z = {:.4f} (z+ {:.3f}, z- {:.3f}, "
+            "z0 {:.3f}), {} distant pairs\n",
+            name, r.stage, st.label, r.equilibrated ? "done" : "GOAL MISSED",
+            r.stage_time / scene.inertial_time_at(st.pressure), r.wall_seconds, s.phi, s.z, s.z_plus, s.z_minus,
+            s.z_zero, s.distant);
         if (!r.equilibrated && st.kind == Stage::Kind::relax)
           fmt::print(stderr, "cohdem: {} state {} ({}) NOT equilibrated within {} T0 (criteria not met: {}){}\n", name,
                      r.stage, st.label, scene.program.max_time, unmet_criteria(r.criteria),

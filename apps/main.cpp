@@ -1,7 +1,7 @@
 // The cohdem command-line program: the subcommands of commands.hpp on one command line, the one
 // given run once the whole line is parsed and checked.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <string>
@@ -42,14 +42,14 @@ int main(int argc, char** argv) {
   add_global_options(app, global);
   const std::vector<Subcommand> subcommands = {
 #if defined(COHDEM_WITH_HOST)
-      add_run_command(app, global),
-      add_info_command(app),
-      add_render_command(app),
-      add_analyze_command(app),
-      add_plot_command(app),
-      add_moduli_command(app, global),
+    add_run_command(app, global),
+    add_info_command(app),
+    add_render_command(app),
+    add_analyze_command(app),
+    add_plot_command(app),
+    add_moduli_command(app, global),
 #endif
-      add_bench_command(app, global, argv[0]),
+    add_bench_command(app, global, argv[0]),
   };
 
   try {

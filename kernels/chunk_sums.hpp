@@ -12,9 +12,22 @@ enum PairSlot { kInteracting, kTouching, kPairSlots };
 // Columns of the particle-chunk partials.
 // The virial is summed per disk over its first-index pairs, so that it does not depend on which
 // non-interacting pairs the Verlet list happens to hold.
-enum ParticleSlot { kKineticTranslation, kKineticRotation, kFreeRotation, kVirialXX, kVirialXY, kVirialYX,
-                    kVirialYY, kMaxForce2, kMaxTorque, kMaxDisplacement2, kMomentumX, kMomentumY, kMass,
-                    kParticleSlots };
+enum ParticleSlot {
+  kKineticTranslation,
+  kKineticRotation,
+  kFreeRotation,
+  kVirialXX,
+  kVirialXY,
+  kVirialYX,
+  kVirialYY,
+  kMaxForce2,
+  kMaxTorque,
+  kMaxDisplacement2,
+  kMomentumX,
+  kMomentumY,
+  kMass,
+  kParticleSlots
+};
 
 using PartialsView = Kokkos::View<double**, Kokkos::LayoutRight, MemSpace>;
 

@@ -8,25 +8,25 @@
 namespace cohdem {
 
 struct ContactParams {
-  double k_n = 1e5;      // normal stiffness K_N
-  double k_t = 1e5;      // tangential stiffness K_T
-  double k_r = 10.0;     // rolling stiffness K_R
-  double mu = 0.5;       // Coulomb friction coefficient
-  double mu_r = 0.0;     // rolling friction length mu_R (0 disables rolling resistance)
-  double f0 = 1.0;       // adhesion force F0 (0 disables adhesion)
-  double d0 = 1e-3;      // range of the distant attraction D0
-  double zeta = 0.8;     // damping ratio of the normal dashpot, from e_N
-  double zeta_t = 0.0;   // damping ratio of the optional tangential dashpot (0: the model's law)
-  double zeta_r = 0.0;   // damping ratio of the optional rolling dashpot (0: the model's law)
+  double k_n = 1e5;     // normal stiffness K_N
+  double k_t = 1e5;     // tangential stiffness K_T
+  double k_r = 10.0;    // rolling stiffness K_R
+  double mu = 0.5;      // Coulomb friction coefficient
+  double mu_r = 0.0;    // rolling friction length mu_R (0 disables rolling resistance)
+  double f0 = 1.0;      // adhesion force F0 (0 disables adhesion)
+  double d0 = 1e-3;     // range of the distant attraction D0
+  double zeta = 0.8;    // damping ratio of the normal dashpot, from e_N
+  double zeta_t = 0.0;  // damping ratio of the optional tangential dashpot (0: the model's law)
+  double zeta_r = 0.0;  // damping ratio of the optional rolling dashpot (0: the model's law)
 };
 
 // Contact state bits stored per pair.
 enum ContactState : unsigned char {
   kNoInteraction = 0,
-  kDistant = 1,        // 0 <= h < D0: adhesion only
-  kContact = 2,        // h < 0
-  kSliding = 4,        // |F_T| at mu F_N^e
-  kRollingLimit = 8,   // |Gamma| at mu_R F_N^e
+  kDistant = 1,       // 0 <= h < D0: adhesion only
+  kContact = 2,       // h < 0
+  kSliding = 4,       // |F_T| at mu F_N^e
+  kRollingLimit = 8,  // |Gamma| at mu_R F_N^e
 };
 
 template <bool Adhesion, bool Rolling>
@@ -40,7 +40,9 @@ struct ContactLaw {
 
   // The pieces below take R = double (one pair) or R = Lanes (eight pairs, lanes.hpp).
   template <class R>
-  KOKKOS_INLINE_FUNCTION R elastic(R h) const { return dm::select(h < 0.0, -p.k_n * h, R(0.0)); }
+  KOKKOS_INLINE_FUNCTION R elastic(R h) const {
+    return dm::select(h < 0.0, -p.k_n * h, R(0.0));
+  }
 
   template <class R>
   KOKKOS_INLINE_FUNCTION R attraction(R h) const {
@@ -83,9 +85,7 @@ struct ContactLaw {
   }
 
   // Whether either optional dashpot is on (the pair kernel skips them otherwise).
-  KOKKOS_INLINE_FUNCTION bool extra_dashpots() const {
-    return p.zeta_t != 0.0 || (Rolling && p.zeta_r != 0.0);
-  }
+  KOKKOS_INLINE_FUNCTION bool extra_dashpots() const { return p.zeta_t != 0.0 || (Rolling && p.zeta_r != 0.0); }
 
   // Incremental rolling moment from the relative rotation increment (omega_i - omega_j) dt.
   template <class R, class Mask>

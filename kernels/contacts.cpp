@@ -25,7 +25,7 @@ void Contacts::allocate(int n_particles, int n_pairs) {
   // Rebuilds are rare: storage is sized exactly, so every kernel can rely on View extents.
   // The rows of pair_fields.hpp, labelled by their accessor.
 #define COHDEM_PAIR_ALLOCATE(accessor, T, column, unit, flags) \
-  columns_.accessor = column_of<T>(#accessor, n_pairs, ((flags) & kKey) != 0);
+  columns_.accessor = column_of<T>(#accessor, n_pairs, ((flags)&kKey) != 0);
   COHDEM_PAIR_FIELDS(COHDEM_PAIR_ALLOCATE)
 #undef COHDEM_PAIR_ALLOCATE
   second_pairs_ = IndexView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "second_pairs"), n_pairs);

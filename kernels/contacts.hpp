@@ -30,9 +30,9 @@ class Contacts {
 #undef COHDEM_PAIR_ACCESSOR
   const PairColumns& columns() const { return columns_; }
 
-  IndexView first_offset() const { return first_offset_; }     // N + 1 entries
-  IndexView second_offset() const { return second_offset_; }   // N + 1 entries
-  IndexView second_pairs() const { return second_pairs_; }     // pair ids, by second index
+  IndexView first_offset() const { return first_offset_; }    // N + 1 entries
+  IndexView second_offset() const { return second_offset_; }  // N + 1 entries
+  IndexView second_pairs() const { return second_pairs_; }    // pair ids, by second index
 
   // Dashpot coefficients of each pair, set at each build: normal alpha_N = 2 zeta sqrt(m_ij K_N),
   // and the optional tangential and rolling ones (zero when off).
@@ -41,8 +41,8 @@ class Contacts {
   ScalarView rolling_dashpot() const { return alpha_r_; }
 
   // Outputs of the last force evaluation, besides normal_force().
-  Vec2View pair_force() const { return f_pair_; }          // total force on j from i, dashpots included
-  Vec2View separation() const { return r_pair_; }          // r_j - r_i (zero if not interacting)
+  Vec2View pair_force() const { return f_pair_; }  // total force on j from i, dashpots included
+  Vec2View separation() const { return r_pair_; }  // r_j - r_i (zero if not interacting)
   ScalarView torque_on_first() const { return torque_i_; }
   ScalarView torque_on_second() const { return torque_j_; }
 

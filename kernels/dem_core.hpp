@@ -17,8 +17,8 @@ struct StepTotals {
   double free_rotation = 0.0;  // rotational energy of disks without any interacting pair
   double max_force = 0.0, max_torque = 0.0;
   double momentum[2] = {0.0, 0.0}, mass = 0.0;  // after the kick, relative to the affine flow
-  int interacting = 0;  // pairs with h < D0 (contacts and distant attractions)
-  int touching = 0;     // contacts, h < 0
+  int interacting = 0;                          // pairs with h < D0 (contacts and distant attractions)
+  int touching = 0;                             // contacts, h < 0
 };
 
 class DemCore {
@@ -55,8 +55,8 @@ class DemCore {
   StaticBalance static_balance() const { return cohdem::static_balance(particles_, contacts_); }
 
  private:
-  StepTotals forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
-                             double max_displacement, bool kick);
+  StepTotals forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid, double max_displacement,
+                             bool kick);
   void ensure_partials();
 
   ContactParams params_;

@@ -14,17 +14,17 @@
 // calls for_each_column. A new field is a new row here, and its lines in docs/FILE_FORMAT.md.
 #include "field_column.hpp"
 
-#define COHDEM_DISK_FIELDS(SCALAR, VECTOR)                                                         \
-  /* Reduced positions s in [0,1)^2; r = diag(L) s. */                                           \
-  VECTOR(reduced_position, double, sx, sy, "-", kEvolving)                                       \
-  /* Velocities relative to the affine flow of the cell. */                                      \
-  VECTOR(velocity, double, vx, vy, "length/time", kEvolving)                                     \
-  SCALAR(rotation, double, theta, "rad", kEvolving)                                              \
-  SCALAR(angular_velocity, double, omega, "rad/time", kEvolving)                                 \
-  SCALAR(diameter, double, diameter, "length", 0)                                                \
-  SCALAR(mass, double, mass, "mass", 0)                                                          \
-  SCALAR(inertia, double, inertia, "mass*length^2", 0)                                           \
-  /* Net force and moment of the last force evaluation: static forces plus every dashpot. */     \
-  VECTOR(force, double, fx, fy, "force", kEvolving)                                              \
-  SCALAR(torque, double, torque, "force*length", kEvolving)                                      \
+#define COHDEM_DISK_FIELDS(SCALAR, VECTOR)                                                   \
+  /* Reduced positions s in [0,1)^2; r = diag(L) s. */                                       \
+  VECTOR(reduced_position, double, sx, sy, "-", kEvolving)                                   \
+  /* Velocities relative to the affine flow of the cell. */                                  \
+  VECTOR(velocity, double, vx, vy, "length/time", kEvolving)                                 \
+  SCALAR(rotation, double, theta, "rad", kEvolving)                                          \
+  SCALAR(angular_velocity, double, omega, "rad/time", kEvolving)                             \
+  SCALAR(diameter, double, diameter, "length", 0)                                            \
+  SCALAR(mass, double, mass, "mass", 0)                                                      \
+  SCALAR(inertia, double, inertia, "mass*length^2", 0)                                       \
+  /* Net force and moment of the last force evaluation: static forces plus every dashpot. */ \
+  VECTOR(force, double, fx, fy, "force", kEvolving)                                          \
+  SCALAR(torque, double, torque, "force*length", kEvolving)                                  \
   /* Every row ends in a backslash, so that a new last row is one line. */

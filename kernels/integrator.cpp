@@ -4,8 +4,8 @@ namespace cohdem {
 namespace {
 
 template <bool Damped>
-void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCell& mid,
-                         const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
+void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCell& mid, const PeriodicCell& after,
+                         Vec2View s_ref, double lambda, PartialsView partials) {
   using C = KinematicsColumn;
   const int n = particles.size();
   Vec2View s = particles.reduced_position(), v = particles.velocity(), f = particles.force();
@@ -44,8 +44,8 @@ void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCe
 }
 
 template <bool Damped>
-void gather_and_kick_with(const Particles& particles, const Contacts& contacts, double dt,
-                          const PeriodicCell& mid, double lambda, PartialsView partials) {
+void gather_and_kick_with(const Particles& particles, const Contacts& contacts, double dt, const PeriodicCell& mid,
+                          double lambda, PartialsView partials) {
   const int n = particles.size();
   Vec2View v = particles.velocity(), f = particles.force();
   ScalarView omega = particles.angular_velocity(), torque = particles.torque();
@@ -86,8 +86,10 @@ void gather_and_kick_with(const Particles& particles, const Contacts& contacts, 
           f(k, 1) = fy;
           torque(k) = t;
           const double inv_m = 1.0 / m(k);
-          const double vx = v(k, 0) + half * (kick_force<Damped>(fx, v(k, 0), lambda) * inv_m - c.strain_rate[0] * v(k, 0));
-          const double vy = v(k, 1) + half * (kick_force<Damped>(fy, v(k, 1), lambda) * inv_m - c.strain_rate[1] * v(k, 1));
+          const double vx =
+              v(k, 0) + half * (kick_force<Damped>(fx, v(k, 0), lambda) * inv_m - c.strain_rate[0] * v(k, 0));
+          const double vy =
+              v(k, 1) + half * (kick_force<Damped>(fy, v(k, 1), lambda) * inv_m - c.strain_rate[1] * v(k, 1));
           const double w = omega(k) + half * kick_force<Damped>(t, omega(k), lambda) / inertia(k);
           v(k, 0) = vx;
           v(k, 1) = vy;
@@ -127,8 +129,8 @@ void remove_velocity(const Particles& particles, double ux, double uy) {
       });
 }
 
-void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
-                    const PeriodicCell& after, Vec2View s_ref, double lambda, PartialsView partials) {
+void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid, const PeriodicCell& after,
+                    Vec2View s_ref, double lambda, PartialsView partials) {
   if (lambda > 0.0) {
     kick_and_drift_with<true>(particles, dt, mid, after, s_ref, lambda, partials);
   } else {
@@ -136,8 +138,8 @@ void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& m
   }
 }
 
-void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
-                     const PeriodicCell& mid, double lambda, PartialsView partials) {
+void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt, const PeriodicCell& mid,
+                     double lambda, PartialsView partials) {
   if (lambda > 0.0) {
     gather_and_kick_with<true>(particles, contacts, dt, mid, lambda, partials);
   } else {

@@ -35,14 +35,13 @@ void remove_velocity(const Particles& particles, double ux, double uy);
 // with the predicted end-of-step velocity) and the largest displacement since `s_ref` (cell
 // `after`).
 // `mid` carries the mid-step lengths and strain rates.
-void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid,
-                    const PeriodicCell& after, Vec2View s_ref, double local_damping,
-                    PartialsView particle_partials);
+void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid, const PeriodicCell& after,
+                    Vec2View s_ref, double local_damping, PartialsView particle_partials);
 
 // Gathers per-pair forces onto the disks in fixed order, then the second half-kick; fills the
 // kinetic energies (with the spin energy of disks free of any interaction apart), the momentum
 // and mass, and the largest unbalanced force and moment of the chunk partials.
-void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt,
-                     const PeriodicCell& mid, double local_damping, PartialsView particle_partials);
+void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt, const PeriodicCell& mid,
+                     double local_damping, PartialsView particle_partials);
 
 }  // namespace cohdem

@@ -62,7 +62,7 @@ void build_second_rows(Contacts& c, int n_particles) {
 // row of pair_fields.hpp.
 KOKKOS_INLINE_FUNCTION void carry_pair_history(const PairColumns& now, int p, const PairColumns& old, int from) {
 #define COHDEM_CARRY(accessor, T, column, unit, flags) \
-  if constexpr (((flags) & kHistory) != 0) now.accessor(p) = from >= 0 ? old.accessor(from) : static_cast<T>(0);
+  if constexpr (((flags)&kHistory) != 0) now.accessor(p) = from >= 0 ? old.accessor(from) : static_cast<T>(0);
   COHDEM_PAIR_FIELDS(COHDEM_CARRY)
 #undef COHDEM_CARRY
 }
@@ -81,7 +81,10 @@ void carry_history(const Contacts& old, Contacts& now) {
           int lo = old_off(i(p)), hi = old_off(i(p) + 1);
           while (lo < hi) {  // binary search of j(p) in the sorted old row of i(p)
             const int mid = (lo + hi) / 2;
-            if (old_j(mid) < j(p)) lo = mid + 1; else hi = mid;
+            if (old_j(mid) < j(p))
+              lo = mid + 1;
+            else
+              hi = mid;
           }
           if (lo < old_off(i(p) + 1) && old_j(lo) == j(p)) from = lo;
         }
@@ -142,17 +145,16 @@ bool NeighborList::needs_rebuild(double max_displacement, const PeriodicCell& ce
   return 2.0 * max_displacement + strain * cutoff > settings_.skin;
 }
 
-void NeighborList::build(const Particles& particles, const PeriodicCell& cell,
-                         const Contacts& previous, Contacts& out) {
+void NeighborList::build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous,
+                         Contacts& out) {
   const int n = particles.size();
   const double reach = settings_.range + settings_.skin;  // largest listed gap
   const double cutoff = settings_.d_max + reach;
   for (int a = 0; a < 2; ++a) {
     if (cell.length[a] < 2.0 * cutoff) {
       std::ostringstream msg;
-      msg << "periodic cell length L" << a + 1 << " = " << cell.length[a]
-          << " is below twice the neighbor cutoff (" << 2.0 * cutoff
-          << "): the nearest-image convention needs a larger cell";
+      msg << "periodic cell length L" << a + 1 << " = " << cell.length[a] << " is below twice the neighbor cutoff ("
+          << 2.0 * cutoff << "): the nearest-image convention needs a larger cell";
       throw CellTooSmall(msg.str());
     }
   }
@@ -182,9 +184,19 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell,
         bin_particles(bin_offset(b) + Kokkos::atomic_fetch_add(&bin_count(b), 1)) = k;
       });
 
-  const NeighborStencil stencil{cell, grid.nx, grid.ny, grid.nx >= 3 ? -1 : 0, grid.nx >= 2 ? 1 : 0,
-                                grid.ny >= 3 ? -1 : 0, grid.ny >= 2 ? 1 : 0, reach, s, d,
-                                bin_of, bin_offset, bin_particles};
+  const NeighborStencil stencil{cell,
+                                grid.nx,
+                                grid.ny,
+                                grid.nx >= 3 ? -1 : 0,
+                                grid.nx >= 2 ? 1 : 0,
+                                grid.ny >= 3 ? -1 : 0,
+                                grid.ny >= 2 ? 1 : 0,
+                                reach,
+                                s,
+                                d,
+                                bin_of,
+                                bin_offset,
+                                bin_particles};
 
   IndexView counts("pair_counts", n);
   Kokkos::parallel_for(
@@ -219,8 +231,7 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell,
   ++builds_;
 }
 
-void build_pairs_brute_force(const Particles& particles, const PeriodicCell& cell, double cutoff_gap,
-                             Contacts& out) {
+void build_pairs_brute_force(const Particles& particles, const PeriodicCell& cell, double cutoff_gap, Contacts& out) {
   const int n = particles.size();
   auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.reduced_position());
   auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles.diameter());

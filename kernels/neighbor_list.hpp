@@ -32,8 +32,7 @@ class NeighborList {
   // Builds the pair list of `particles` into `out`, carrying the tangential force and rolling
   // moment of pairs already present in `previous` (which may be empty). Throws CellTooSmall when
   // the cell is too small for the nearest-image convention.
-  void build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous,
-             Contacts& out);
+  void build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous, Contacts& out);
 
   // Reference positions and cell lengths of the last build.
   Vec2View reference_position() const { return s_ref_; }
@@ -53,7 +52,6 @@ class NeighborList {
 };
 
 // Reference implementation for tests: all pairs i < j with gap below range + skin, sorted.
-void build_pairs_brute_force(const Particles& particles, const PeriodicCell& cell, double cutoff_gap,
-                             Contacts& out);
+void build_pairs_brute_force(const Particles& particles, const PeriodicCell& cell, double cutoff_gap, Contacts& out);
 
 }  // namespace cohdem

@@ -16,15 +16,15 @@
 // torques, the CSR rows) are Contacts' own.
 #include "field_column.hpp"
 
-#define COHDEM_PAIR_FIELDS(FIELD)                                                                 \
-  FIELD(first_index, int, i, "-", kKey)                                                          \
-  FIELD(second_index, int, j, "-", kKey)                                                         \
-  /* Bit set of ContactState (contact_law.hpp). */                                               \
-  FIELD(state, unsigned char, state, "-", kHistory)                                              \
-  /* Static F_N = F_N^e + F_N^a, compression positive: the normal dashpot is motion, not         \
-     balance. An output of the last force evaluation. */                                         \
-  FIELD(normal_force, double, normal_force, "force", 0)                                          \
-  /* The springs' history: tangential force and rolling moment. */                               \
-  FIELD(tangential_force, double, tangential_force, "force", kHistory)                           \
-  FIELD(rolling_moment, double, rolling_moment, "force*length", kHistory)                        \
+#define COHDEM_PAIR_FIELDS(FIELD)                                                        \
+  FIELD(first_index, int, i, "-", kKey)                                                  \
+  FIELD(second_index, int, j, "-", kKey)                                                 \
+  /* Bit set of ContactState (contact_law.hpp). */                                       \
+  FIELD(state, unsigned char, state, "-", kHistory)                                      \
+  /* Static F_N = F_N^e + F_N^a, compression positive: the normal dashpot is motion, not \
+     balance. An output of the last force evaluation. */                                 \
+  FIELD(normal_force, double, normal_force, "force", 0)                                  \
+  /* The springs' history: tangential force and rolling moment. */                       \
+  FIELD(tangential_force, double, tangential_force, "force", kHistory)                   \
+  FIELD(rolling_moment, double, rolling_moment, "force*length", kHistory)                \
   /* Every row ends in a backslash, so that a new last row is one line. */

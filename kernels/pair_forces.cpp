@@ -25,16 +25,28 @@ void compute_pair_forces(const ContactParams& params, const Particles& particles
   }
   with_contact_law(params, [&](auto law) {
     using Law = decltype(law);
-    const PairForceKernel<Law> kernel{law, cell, dt, particles.kinematics(),
-                                      contacts.first_index(), contacts.second_index(),
-                                      contacts.tangential_force(), contacts.rolling_moment(),
-                                      contacts.normal_force(), contacts.torque_on_first(),
-                                      contacts.torque_on_second(), contacts.dashpot(),
-                                      contacts.tangential_dashpot(), contacts.rolling_dashpot(),
-                                      contacts.pair_force(), contacts.separation(),
-                                      contacts.state(), pair_partials, contacts.size(), lanes};
-    Kokkos::parallel_for("cohdem::pair_forces",
-                         Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())), kernel);
+    const PairForceKernel<Law> kernel{law,
+                                      cell,
+                                      dt,
+                                      particles.kinematics(),
+                                      contacts.first_index(),
+                                      contacts.second_index(),
+                                      contacts.tangential_force(),
+                                      contacts.rolling_moment(),
+                                      contacts.normal_force(),
+                                      contacts.torque_on_first(),
+                                      contacts.torque_on_second(),
+                                      contacts.dashpot(),
+                                      contacts.tangential_dashpot(),
+                                      contacts.rolling_dashpot(),
+                                      contacts.pair_force(),
+                                      contacts.separation(),
+                                      contacts.state(),
+                                      pair_partials,
+                                      contacts.size(),
+                                      lanes};
+    Kokkos::parallel_for("cohdem::pair_forces", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())),
+                         kernel);
   });
 }
 
@@ -54,9 +66,13 @@ struct PairConstantsKernel {
 
 void compute_pair_constants(const ContactParams& params, const Particles& particles, Contacts& contacts) {
   with_contact_law(params, [&](auto law) {
-    const PairConstantsKernel<decltype(law)> kernel{law, contacts.first_index(), contacts.second_index(),
-                                                    particles.mass(), particles.inertia(),
-                                                    contacts.dashpot(), contacts.tangential_dashpot(),
+    const PairConstantsKernel<decltype(law)> kernel{law,
+                                                    contacts.first_index(),
+                                                    contacts.second_index(),
+                                                    particles.mass(),
+                                                    particles.inertia(),
+                                                    contacts.dashpot(),
+                                                    contacts.tangential_dashpot(),
                                                     contacts.rolling_dashpot()};
     Kokkos::parallel_for("cohdem::pair_constants", Kokkos::RangePolicy<ExecSpace>(0, contacts.size()), kernel);
   });

@@ -57,7 +57,7 @@ struct PairForceKernel {
       }
     } else
 #endif
-    if (dashpots) {
+        if (dashpots) {
       evaluate<true>(begin, end, interacting, touching);
     } else {
       evaluate<false>(begin, end, interacting, touching);
@@ -68,7 +68,7 @@ struct PairForceKernel {
 
   KOKKOS_INLINE_FUNCTION DiskKinematics<double> disk(int k) const {
     using C = KinematicsColumn;
-    return {kin(k, C::kSx), kin(k, C::kSy), kin(k, C::kVx), kin(k, C::kVy),
+    return {kin(k, C::kSx),          kin(k, C::kSy),          kin(k, C::kVx),    kin(k, C::kVy),
             kin(k, C::kPredictedVx), kin(k, C::kPredictedVy), kin(k, C::kOmega), kin(k, C::kRadius)};
   }
 

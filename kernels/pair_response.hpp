@@ -45,9 +45,9 @@ struct PairHistory {
 
 template <class R, class Mask>
 struct PairResponse {
-  R f_t, gamma;            // new history (spring parts; zero out of contact)
-  R f_n;                   // static normal force F_N^e + F_N^a (no dashpot), compression positive
-  R fx, fy;                // force on j from i
+  R f_t, gamma;  // new history (spring parts; zero out of contact)
+  R f_n;         // static normal force F_N^e + F_N^a (no dashpot), compression positive
+  R fx, fy;      // force on j from i
   R torque_i, torque_j;
   Mask contact, sliding, rolling_limit;
 };

@@ -9,7 +9,7 @@ namespace cohdem {
 struct KinematicsColumn {
   enum : int { kSx, kSy, kVx, kVy, kPredictedVx, kPredictedVy, kOmega, kRadius, kCount };
 };
-using KinematicsView = Kokkos::View<double* [KinematicsColumn::kCount], Kokkos::LayoutRight, MemSpace>;
+using KinematicsView = Kokkos::View<double * [KinematicsColumn::kCount], Kokkos::LayoutRight, MemSpace>;
 
 class Particles {
  public:

@@ -56,8 +56,7 @@ void TriangleList::segment(const Segment& s) {
   }
   triangle(s.x0 + nx * half, s.y0 + ny * half, s.x0 - nx * half, s.y0 - ny * half, ex - nx * half, ey - ny * half,
            s.color);
-  triangle(s.x0 + nx * half, s.y0 + ny * half, ex - nx * half, ey - ny * half, ex + nx * half, ey + ny * half,
-           s.color);
+  triangle(s.x0 + nx * half, s.y0 + ny * half, ex - nx * half, ey - ny * half, ex + nx * half, ey + ny * half, s.color);
   // Round caps join the segments of a chain without notches (only where they show: > 2 px).
   if (s.width_px > 2) {
     const double angle = std::atan2(ny, nx);

@@ -15,8 +15,7 @@ class TriangleList {
  public:
   // `pixel`: the size of one pixel in these coordinates (sets widths and circle resolution);
   // `origin`: subtracted from every point, so that float keeps the precision of the window.
-  TriangleList(double pixel, double origin_x, double origin_y)
-      : pixel_(pixel), ox_(origin_x), oy_(origin_y) {}
+  TriangleList(double pixel, double origin_x, double origin_y) : pixel_(pixel), ox_(origin_x), oy_(origin_y) {}
 
   void disk(const Disk& d);
   void segment(const Segment& s);

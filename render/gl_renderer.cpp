@@ -1,9 +1,9 @@
 #include "render/gl_renderer.hpp"
 
 #define GL_GLEXT_PROTOTYPES
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <algorithm>
 #include <stdexcept>
@@ -54,9 +54,19 @@ struct Context {
   GLint map = -1;
 
   Context() {
-    const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
-                           OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                           OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    const int attribs[] = {OSMESA_FORMAT,
+                           OSMESA_RGBA,
+                           OSMESA_DEPTH_BITS,
+                           0,
+                           OSMESA_STENCIL_BITS,
+                           0,
+                           OSMESA_PROFILE,
+                           OSMESA_CORE_PROFILE,
+                           OSMESA_CONTEXT_MAJOR_VERSION,
+                           3,
+                           OSMESA_CONTEXT_MINOR_VERSION,
+                           3,
+                           0};
     ctx = OSMesaCreateContextAttribs(attribs, nullptr);
     if (!ctx) fail("cannot create an OSMesa OpenGL 3.3 core context");
     if (!OSMesaMakeCurrent(ctx, dummy, GL_UNSIGNED_BYTE, 1, 1)) fail("cannot make the OSMesa context current");
@@ -97,7 +107,8 @@ struct Framebuffers {
     glGenFramebuffers(1, &msaa);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) fail("multisampled framebuffer incomplete");
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      fail("multisampled framebuffer incomplete");
     glGenRenderbuffers(1, &resolved_color);
     glBindRenderbuffer(GL_RENDERBUFFER, resolved_color);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
@@ -131,7 +142,8 @@ Image render_picture(const Picture& p, const RenderOptions& options) {
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   if (w > max_size || h > max_size)
-    fail("image size " + std::to_string(w) + " x " + std::to_string(h) + " above the maximum " + std::to_string(max_size));
+    fail("image size " + std::to_string(w) + " x " + std::to_string(h) + " above the maximum " +
+         std::to_string(max_size));
   const int samples = std::max(1, std::min(options.samples, int(max_samples)));
   Framebuffers fb(w, h, samples);
 

@@ -12,9 +12,9 @@ struct Color {
 
 struct Disk {
   double x = 0, y = 0, radius = 0.5;
-  Color fill{1, 1, 1, 0};        // alpha 0: no fill
+  Color fill{1, 1, 1, 0};  // alpha 0: no fill
   Color outline{0, 0, 0, 1};
-  double outline_px = 1.0;       // outline width in pixels (0: none)
+  double outline_px = 1.0;  // outline width in pixels (0: none)
 };
 
 // A straight band between two points, `width_px` pixels wide (thickness as geometry, not GL
@@ -35,16 +35,16 @@ struct Label {
 };
 
 struct Picture {
-  int width = 1024, height = 1024;     // pixels
+  int width = 1024, height = 1024;  // pixels
   Color background{1, 1, 1, 1};
   // World window drawn into the pixel rectangle `viewport` (x, y from the top-left, w, h); world
   // geometry is clipped to it.
-  double world[4] = {0, 0, 1, 1};      // x0, y0, x1, y1
+  double world[4] = {0, 0, 1, 1};  // x0, y0, x1, y1
   int viewport[4] = {0, 0, 1024, 1024};
-  std::vector<Disk> disks;             // drawn first
-  std::vector<Segment> segments;       // then, in order (later ones on top)
-  std::vector<Segment> overlay;        // pixel coordinates from the top-left, after the world
-  std::vector<Label> labels;           // last
+  std::vector<Disk> disks;        // drawn first
+  std::vector<Segment> segments;  // then, in order (later ones on top)
+  std::vector<Segment> overlay;   // pixel coordinates from the top-left, after the world
+  std::vector<Label> labels;      // last
 };
 
 }  // namespace cohdem::render

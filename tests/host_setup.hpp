@@ -1,8 +1,8 @@
 #pragma once
 // Scenes and samples built in code for the host-layer tests.
+#include "host/dynamics/simulation.hpp"
 #include "host/protocol/random_sample.hpp"
 #include "host/scene/scene.hpp"
-#include "host/dynamics/simulation.hpp"
 
 namespace cohdem::test {
 

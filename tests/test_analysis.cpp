@@ -14,10 +14,10 @@
 #include "host/analysis/consolidation_fit.hpp"
 #include "host/analysis/consolidation_profile.hpp"
 #include "host/analysis/density_field.hpp"
-#include "host/protocol/random_sample.hpp"
+#include "host/analysis/state_analysis.hpp"
 #include "host/io/run_file.hpp"
 #include "host/io/run_file_hdf5.hpp"
-#include "host/analysis/state_analysis.hpp"
+#include "host/protocol/random_sample.hpp"
 #include "kernels/contact_law.hpp"
 #include "state_builder.hpp"
 
@@ -179,7 +179,7 @@ TEST(Structure, CoordinationRattlersAndX22OnAHandBuiltState) {
 TEST(Structure, ContactChangesBetweenTwoStates) {
   SystemState before = disks_at(10, {{{1, 1, 1}}, {{2, 1, 1}}, {{3, 1, 1}}, {{4, 1, 1}}});
   SystemState after = before;
-  add_pair(before, 0, 1, 1.0);  // sorted by (i, j), as the engine stores them
+  add_pair(before, 0, 1, 1.0);             // sorted by (i, j), as the engine stores them
   add_pair(before, 0, 3, -0.1, kDistant);  // distant pairs are not contacts
   add_pair(before, 1, 2, 1.0);
   add_pair(before, 2, 3, 1.0);
@@ -278,7 +278,8 @@ TEST(ConsolidationFit, NearIdenticalCurvesGiveTheSameFit) {
     std::mt19937_64 rng(sigma < 5e-4 ? 3 : 4);
     for (int pair = 0; pair < 4; ++pair) {
       const CompressionCurve a = noisy_curve(k, sigma, rng), b = noisy_curve(k, sigma, rng);
-      const ConsolidationFit fa = fit_consolidation(a.pressure, a.phi, {50}), fb = fit_consolidation(b.pressure, b.phi, {50});
+      const ConsolidationFit fa = fit_consolidation(a.pressure, a.phi, {50}),
+                             fb = fit_consolidation(b.pressure, b.phi, {50});
       ASSERT_GT(fa.points, 0);
       ASSERT_GT(fb.points, 0);
       beyond += std::abs(fa.lambda - fb.lambda) > 2 * std::hypot(fa.lambda_error, fb.lambda_error);

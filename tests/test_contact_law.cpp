@@ -128,7 +128,7 @@ TEST(ContactLaw, AffineRelativeVelocityInCompressedCell) {
   ASSERT_EQ(t.touching, 1);
   const ContactSnapshot c = contacts_of(core);
   const double ux = cell.strain_rate[0] * dist * nx, uy = cell.strain_rate[1] * dist * ny;
-  const double h_rate = ux * nx + uy * ny;     // < 0: approaching
+  const double h_rate = ux * nx + uy * ny;      // < 0: approaching
   const double slip_rate = ux * -ny + uy * nx;  // along t
   const double alpha = 2.0 * p.zeta * std::sqrt(0.5 * p.k_n);
   // The stored normal force is the static one; the dashpot acts in the force on the disks.

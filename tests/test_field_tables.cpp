@@ -80,9 +80,8 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 
 template <class Snapshot>
 void expect_same_columns(const Snapshot& got, const Snapshot& want) {
-  Snapshot::for_each_column([&](const auto& column) {
-    EXPECT_TRUE(same_bits(got.*column.values, want.*column.values)) << column.name;
-  });
+  Snapshot::for_each_column(
+      [&](const auto& column) { EXPECT_TRUE(same_bits(got.*column.values, want.*column.values)) << column.name; });
 }
 
 template <class Snapshot>
@@ -203,12 +202,13 @@ TEST_F(FieldTables, RunFileHoldsEachColumnAsADatasetAndReadsItBack) {
   auto datasets_of = [&](const char* group) {
     std::set<std::string> names;
     const hid_t g = H5Gopen2(file, group, H5P_DEFAULT);
-    H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, nullptr,
-               [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
-                 static_cast<std::set<std::string>*>(out)->insert(name);
-                 return 0;
-               },
-               &names);
+    H5Literate(
+        g, H5_INDEX_NAME, H5_ITER_INC, nullptr,
+        [](hid_t, const char* name, const H5L_info_t*, void* out) -> herr_t {
+          static_cast<std::set<std::string>*>(out)->insert(name);
+          return 0;
+        },
+        &names);
     H5Gclose(g);
     return names;
   };
@@ -370,7 +370,8 @@ TEST_F(FieldTables, FileFormatDocumentsEveryColumn) {
 
   // The row of `name` in the table that follows the paragraph starting with `section`: its cells.
   auto row_of = [&](const std::string& section, const std::string& name) {
-    auto line = std::find_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(section, 0) == 0; });
+    auto line =
+        std::find_if(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(section, 0) == 0; });
     while (line != lines.end() && line->rfind("|", 0) != 0) ++line;
     for (; line != lines.end() && line->rfind("|", 0) == 0; ++line) {
       std::vector<std::string> cells;

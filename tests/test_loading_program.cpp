@@ -9,12 +9,12 @@
 #include <cmath>
 #include <filesystem>
 
+#include "host/io/run_file.hpp"
 #include "host/protocol/campaign.hpp"
 #include "host/protocol/loading_program.hpp"
-#include "host/state/state_summary.hpp"
 #include "host/protocol/preparation.hpp"
-#include "host/io/run_file.hpp"
 #include "host/protocol/sample_run.hpp"
+#include "host/state/state_summary.hpp"
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
@@ -55,8 +55,8 @@ TEST(Plan, CycleUnloadsToTheStartAndReloadsPastThePreviousMaximum) {
   const std::vector<Stage> plan = sample_plan(s, SampleType::type1);
   std::vector<std::string> labels;
   for (const Stage& st : plan) labels.push_back(st.label);
-  const std::vector<std::string> expected = {"hard-disk fluid",     "compression P*=0.01", "compression P*=0.1",
-                                             "unload P*=0.01",      "reload P*=0.1",       "compression P*=1"};
+  const std::vector<std::string> expected = {"hard-disk fluid", "compression P*=0.01", "compression P*=0.1",
+                                             "unload P*=0.01",  "reload P*=0.1",       "compression P*=1"};
   EXPECT_EQ(labels, expected);
   // What a reader of the run file recovers from the labels alone: each stage's branch.
   std::vector<Branch> branches;
@@ -233,9 +233,9 @@ constexpr const char* kCohesive =
     "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n[sample]\nN = 200\nmc_sweeps = 20\n";
 
 TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity) {
-  const auto states = run(std::string(kCohesive) +
-                              "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
-                          SampleType::type2);
+  const auto states = run(
+      std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
+      SampleType::type2);
   ASSERT_EQ(states.size(), 8u);  // fluid, aggregated, P*=0, 0.01, 0.0316, 0.1, 0.0316, 0.01
   EXPECT_EQ(cluster_count(200, states[1].state.contacts), 1);
   double top = 0;
@@ -249,20 +249,19 @@ TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity)
 }
 
 TEST_F(ShortRuns, Type1CompressesFromTheFluidAtRest) {
-  const auto states =
-      run(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n",
-          SampleType::type1);
+  const auto states = run(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n",
+                          SampleType::type1);
   ASSERT_EQ(states.size(), 3u);
   EXPECT_GT(states[2].summary.phi, states[1].summary.phi);
   EXPECT_GT(states[1].summary.phi, 0.36);
 }
 
 TEST_F(ShortRuns, CohesionlessCycleIsNearlyReversible) {
-  const auto states = run(
-      "[material]\nF0 = 0\ntangential_damping = 0.3\n[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n"
-      "[sample]\nN = 200\nmc_sweeps = 20\n"
-      "[program]\nP_over_KN = 1e-5\nP_over_KN_max = 1e-4\nsteps_per_decade = 2\ndecompress = true\n",
-      SampleType::cohesionless);
+  const auto states =
+      run("[material]\nF0 = 0\ntangential_damping = 0.3\n[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n"
+          "[sample]\nN = 200\nmc_sweeps = 20\n"
+          "[program]\nP_over_KN = 1e-5\nP_over_KN_max = 1e-4\nsteps_per_decade = 2\ndecompress = true\n",
+          SampleType::cohesionless);
   ASSERT_EQ(states.size(), 6u);  // fluid, 1e-5, 3.16e-5, 1e-4, 3.16e-5, 1e-5
   EXPECT_GT(states[3].summary.phi, states[1].summary.phi);
   EXPECT_NEAR(states[5].summary.phi, states[1].summary.phi, 0.01);
@@ -274,8 +273,9 @@ TEST_F(ShortRuns, CohesionlessCycleIsNearlyReversible) {
 TEST_F(ShortRuns, AStateOutOfBudgetIsMarkedAndStopsOrContinuesAsTheSceneSays) {
   for (const char* policy : {"stop", "continue"}) {
     std::filesystem::remove_all(dir_);
-    Scene s = scene_of(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
-                       "max_time = 0.05\non_failure = \"" + policy + "\"\n[output]\nprogress_seconds = 1e9\n");
+    Scene s =
+        scene_of(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
+                 "max_time = 0.05\non_failure = \"" + policy + "\"\n[output]\nprogress_seconds = 1e9\n");
     s.sample.n = 100;
     s.output.directory = dir_.string();
     const SampleId id{SampleType::type1, 1};
@@ -300,7 +300,8 @@ TEST_F(ShortRuns, AStateOutOfBudgetIsMarkedAndStopsOrContinuesAsTheSceneSays) {
 }
 
 TEST_F(ShortRuns, CampaignAveragesEachStateOverTheSamples) {
-  Scene s = scene_of(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n"
+  Scene s = scene_of(std::string(kCohesive) +
+                     "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n"
                      "[output]\nprogress_seconds = 1e9\n");
   s.sample.n = 100;
   s.sample.samples = 2;

@@ -10,10 +10,10 @@
 
 #include "apps/state_observers.hpp"
 #include "host/elastic/moduli.hpp"
-#include "host/io/run_file.hpp"
-#include "host/protocol/sample_run.hpp"
 #include "host/elastic/state_moduli.hpp"
+#include "host/io/run_file.hpp"
 #include "host/pictures/state_picture.hpp"
+#include "host/protocol/sample_run.hpp"
 #include "host_setup.hpp"
 #include "kernels/pair_forces.hpp"
 #include "kernels/snapshot.hpp"
@@ -33,8 +33,8 @@ ContactParams cohesionless_params(double k_t_over_k_n, double mu_r) {
 
 // Disks at the given reduced positions; every overlapping pair becomes a contact with its
 // elastic normal force (adhesion subtracted), no tangential force or rolling moment.
-SystemState disks_in_contact(const std::vector<double>& sx, const std::vector<double>& sy,
-                             const std::vector<double>& d, double l1, double l2, const ContactParams& p) {
+SystemState disks_in_contact(const std::vector<double>& sx, const std::vector<double>& sy, const std::vector<double>& d,
+                             double l1, double l2, const ContactParams& p) {
   SystemState st;
   const int n = int(sx.size());
   st.particles.resize(n);
@@ -156,7 +156,7 @@ TEST(Moduli, StraightChainCondensesOntoOneContact) {
 SystemState lattice_with_dangling_disk(const ContactParams& p, int* dangling) {
   SystemState lattice = triangular_lattice(6, 6, 1.0 - 1e-4, p);
   std::vector<double> sx = lattice.particles.sx, sy = lattice.particles.sy, d = lattice.particles.diameter;
-  const int hole = 14;  // row 2, column 2
+  const int hole = 14;       // row 2, column 2
   const int neighbour = 15;  // to its right
   const double l1 = lattice.cell.length[0], l2 = lattice.cell.length[1];
   const double reach = 0.5 * (1.0 + 0.5) - 1e-4;  // overlaps its neighbour by 1e-4
@@ -191,8 +191,8 @@ TEST(Moduli, ContactsAtTheirThresholdAreListedAndTheModuliFlagged) {
   ContactParams p = cohesionless_params(1.0, 0.005);
   SystemState st = triangular_lattice(6, 6, 1.0 - 1e-4, p);
   const double fne = st.contacts.normal_force[3];
-  st.contacts.tangential_force[3] = p.mu * fne;  // at the Coulomb bound
-  st.contacts.rolling_moment[7] = -p.mu_r * fne;  // at the rolling bound
+  st.contacts.tangential_force[3] = p.mu * fne;         // at the Coulomb bound
+  st.contacts.rolling_moment[7] = -p.mu_r * fne;        // at the rolling bound
   st.contacts.tangential_force[9] = 0.99 * p.mu * fne;  // strictly inside
   const ModuliResult r = compute_moduli(elastic_network(st, p, 1e-9), {});
   EXPECT_TRUE(r.stable);
@@ -227,9 +227,9 @@ Eigen::VectorXd kernel_increments(const SystemState& st, const ElasticNetwork& n
     }
     Particles particles;
     copy_to_device(ps, particles);
-    const auto predicted = Kokkos::subview(particles.kinematics(), Kokkos::ALL(),
-                                           std::make_pair(int(KinematicsColumn::kPredictedVx),
-                                                          int(KinematicsColumn::kPredictedVy) + 1));
+    const auto predicted =
+        Kokkos::subview(particles.kinematics(), Kokkos::ALL(),
+                        std::make_pair(int(KinematicsColumn::kPredictedVx), int(KinematicsColumn::kPredictedVy) + 1));
     Kokkos::deep_copy(predicted, 0.0);
     Contacts contacts;
     copy_to_device(st.contacts, n, contacts);
@@ -325,7 +325,8 @@ class EquilibratedPacking : public ::testing::Test {
     Scene s = test::scene_of(
         "[material]\nF0 = 0\nmu_R = 0.005\ntangential_damping = 0.3\nrolling_damping = 0.3\n"
         "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n[sample]\nN = 200\nmc_sweeps = 20\n"
-        "[program]\nP_over_KN = 1e-4\nP_over_KN_max = 1e-4\nmoduli = true\n[output]\nprogress_seconds = 1e9\nrender = true\nrender_width = 200\n");
+        "[program]\nP_over_KN = 1e-4\nP_over_KN_max = 1e-4\nmoduli = true\n[output]\nprogress_seconds = 1e9\nrender = "
+        "true\nrender_width = 200\n");
     s.output.directory = dir.string();
     const SampleId id{SampleType::cohesionless, 1};
     SampleCallbacks wired;

@@ -120,7 +120,7 @@ TEST(LocalDamping, BringsAnUndampedPairToRestAtTheSameEquilibrium) {
   };
   double h_free, h_damped;
   const double v_free = residual_speed(0.0, &h_free), v_damped = residual_speed(0.3, &h_damped);
-  EXPECT_GT(v_free, 1e-4);            // still oscillating
+  EXPECT_GT(v_free, 1e-4);             // still oscillating
   EXPECT_LT(v_damped, 1e-6 * v_free);  // at rest
   EXPECT_NEAR(h_damped, p.f0 / p.k_n, 1e-6 * p.f0 / p.k_n);
 }

@@ -66,7 +66,8 @@ PairSystem pair_system(const LoopCase& c) {
       double rx, ry;
       s.cell.separation(s.particles.sx[i], s.particles.sy[i], s.particles.sx[j], s.particles.sy[j], rx, ry);
       if (rx * rx + ry * ry > 1.5 * 1.5) continue;
-      const double overlap = std::max(0.0, 0.5 * (s.particles.diameter[i] + s.particles.diameter[j]) - std::sqrt(rx * rx + ry * ry));
+      const double overlap =
+          std::max(0.0, 0.5 * (s.particles.diameter[i] + s.particles.diameter[j]) - std::sqrt(rx * rx + ry * ry));
       const double f_limit = s.params.k_n * overlap;
       const int q = s.contacts.add_pair(i, j, kContact);
       s.contacts.tangential_force[q] = 1.2 * s.params.mu * f_limit * u(rng);

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <filesystem>
 
+#include "host/pictures/network_picture.hpp"
 #include "host/pictures/state_picture.hpp"
 #include "render/gl_renderer.hpp"
-#include "host/pictures/network_picture.hpp"
 #include "render/png_writer.hpp"
 #include "state_builder.hpp"
 
@@ -53,8 +53,8 @@ pictures::NetworkStyle style_of(int width) {
 
 TEST(Render, CompressiveRedTensileGreenThickerForTheLargerForce) {
   // Three disks in a row: 0-1 compressive (F_N = 2), 1-2 tensile (F_N = -1).
-  const SystemState st = small_state(10, {{{0.2, 0.5, 1.0}}, {{0.3, 0.5, 1.0}}, {{0.4, 0.5, 1.0}}},
-                                     {{0, 1, 2.0}, {1, 2, -1.0}});
+  const SystemState st =
+      small_state(10, {{{0.2, 0.5, 1.0}}, {{0.3, 0.5, 1.0}}, {{0.4, 0.5, 1.0}}}, {{0, 1, 2.0}, {1, 2, -1.0}});
   const Picture p = pictures::force_network(st, style_of(400));
   const Image im = render::render_picture(p);
   const auto [x01, y01] = pixel_of(p, 2.5, 5.0);
@@ -62,7 +62,7 @@ TEST(Render, CompressiveRedTensileGreenThickerForTheLargerForce) {
   EXPECT_TRUE(reddish(im.pixel(x01, y01)));
   EXPECT_TRUE(greenish(im.pixel(x12, y12)));
   const int red = run_length(im, x01, y01, 20, reddish), green = run_length(im, x12, y12, 20, greenish);
-  EXPECT_GT(red, green);       // twice the force: about twice as thick
+  EXPECT_GT(red, green);  // twice the force: about twice as thick
   EXPECT_GE(green, 2);
   // Nothing coloured far from the disks.
   const auto [xf, yf] = pixel_of(p, 8.0, 2.0);
@@ -73,9 +73,9 @@ TEST(Render, AContactAcrossThePeriodicBoundaryAppearsAtBothSides) {
   const SystemState st = small_state(10, {{{0.03, 0.5, 1.0}}, {{0.97, 0.5, 1.0}}}, {{0, 1, 1.0}});
   const Picture p = pictures::force_network(st, style_of(400));
   const Image im = render::render_picture(p);
-  const auto [xl, yl] = pixel_of(p, 0.1, 5.0);   // inside the left edge
-  const auto [xr, yr] = pixel_of(p, 9.9, 5.0);   // inside the right edge
-  const auto [xm, ym] = pixel_of(p, 5.0, 5.0);   // not across the middle of the cell
+  const auto [xl, yl] = pixel_of(p, 0.1, 5.0);  // inside the left edge
+  const auto [xr, yr] = pixel_of(p, 9.9, 5.0);  // inside the right edge
+  const auto [xm, ym] = pixel_of(p, 5.0, 5.0);  // not across the middle of the cell
   EXPECT_TRUE(reddish(im.pixel(xl, yl)));
   EXPECT_TRUE(reddish(im.pixel(xr, yr)));
   EXPECT_FALSE(reddish(im.pixel(xm, ym)));

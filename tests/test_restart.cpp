@@ -42,20 +42,20 @@ timeseries_every = 100
   const std::string file = (dir / "run.h5").string();
   std::filesystem::remove(file);
   RunFile::create(file, scene.text);
-  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, {}, 0.0, 0.0, {}}, first.take_timeseries());
+  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, {}, 0.0, 0.0, {}},
+                  first.take_timeseries());
 
   Simulation resumed(scene, RunFile::read_state(file, 0).state, /*has_forces=*/true);
   resumed.set_cell_control(stress_control_for(scene, scene.program.pressure));
   for (int k = 0; k < half; ++k) resumed.step();
 
   const SystemState a = straight.snapshot(), b = resumed.snapshot();
-  EXPECT_GT(a.contacts.size(), 20);  // compressed enough to be a contact network
+  EXPECT_GT(a.contacts.size(), 20);                            // compressed enough to be a contact network
   ParticleSnapshot::for_each_column([&](const auto& column) {  // every column of either table
     expect_same_bits(a.particles.*column.values, b.particles.*column.values, column.name);
   });
-  ContactSnapshot::for_each_column([&](const auto& column) {
-    expect_same_bits(a.contacts.*column.values, b.contacts.*column.values, column.name);
-  });
+  ContactSnapshot::for_each_column(
+      [&](const auto& column) { expect_same_bits(a.contacts.*column.values, b.contacts.*column.values, column.name); });
   EXPECT_EQ(0, std::memcmp(a.cell.length, b.cell.length, sizeof a.cell.length));
   EXPECT_EQ(0, std::memcmp(a.cell.rate, b.cell.rate, sizeof a.cell.rate));
   EXPECT_EQ(a.step, b.step);

@@ -11,11 +11,11 @@
 #include <limits>
 #include <string>
 
-#include "host/state/finite_watchdog.hpp"
-#include "host/protocol/preparation.hpp"
-#include "host/io/run_file.hpp"
-#include "host/protocol/sample_run.hpp"
 #include "disk_setup.hpp"
+#include "host/io/run_file.hpp"
+#include "host/protocol/preparation.hpp"
+#include "host/protocol/sample_run.hpp"
+#include "host/state/finite_watchdog.hpp"
 #include "host_setup.hpp"
 
 namespace cohdem::test {
@@ -50,7 +50,8 @@ std::string failure_of(F call) {
 }
 
 void expect_contains(const std::string& text, std::initializer_list<const char*> parts) {
-  for (const char* part : parts) EXPECT_NE(text.find(part), std::string::npos) << "missing '" << part << "' in: " << text;
+  for (const char* part : parts)
+    EXPECT_NE(text.find(part), std::string::npos) << "missing '" << part << "' in: " << text;
 }
 
 std::string bytes_of(const std::string& path) {
@@ -185,8 +186,8 @@ TEST_F(RunFailures, StalledPreparationIsABadInputAndWritesNothing) {
     run_sample(dense, SampleId{SampleType::type1, 1}, SampleCallbacks{});
     ADD_FAILURE() << "no SceneError";
   } catch (const SceneError& e) {
-    expect_contains(e.what(), {"sample.phi = 0.5 cannot be reached", "random sequential insertion stalled",
-                               "a lower sample.phi"});
+    expect_contains(
+        e.what(), {"sample.phi = 0.5 cannot be reached", "random sequential insertion stalled", "a lower sample.phi"});
   }
   EXPECT_FALSE(fs::exists(sample_file(dense, SampleId{SampleType::type1, 1})));
 }
@@ -204,8 +205,9 @@ TEST_F(RunFailures, CellShrunkBelowTheCutoffNamesN) {
     run_sample(small, SampleId{SampleType::type1, 1}, SampleCallbacks{});
     ADD_FAILURE() << "no SceneError";
   } catch (const SceneError& e) {
-    expect_contains(e.what(), {"state 1 (compression", "sample.N = 10 is too small for this run",
-                               "below twice the neighbor cutoff", "a larger sample.N", "nothing of this state was saved"});
+    expect_contains(
+        e.what(), {"state 1 (compression", "sample.N = 10 is too small for this run", "below twice the neighbor cutoff",
+                   "a larger sample.N", "nothing of this state was saved"});
   }
   EXPECT_EQ(RunFile::state_count(sample_file(small, SampleId{SampleType::type1, 1})), 1);
 }

@@ -409,8 +409,7 @@ TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
     expect_rows(RunFile::read_timeseries(file), rows);
     if (HasFatalFailure()) return;
   }
-  std::printf("[          ] %d rounds, %d states, %d kills during an append\n", rounds, committed,
-              mid_append);
+  std::printf("[          ] %d rounds, %d states, %d kills during an append\n", rounds, committed, mid_append);
   EXPECT_GE(mid_append, 4);
   EXPECT_GT(committed, 0);
 }

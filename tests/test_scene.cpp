@@ -42,9 +42,9 @@ TEST(Scene, ShippedDefaultScene) {
   EXPECT_EQ(s.sample.phi, 0.36);
   EXPECT_EQ(s.sample.seed, 1u);
   EXPECT_EQ(s.material.mu_r, 0.005);
-  EXPECT_EQ(s.material.k_t, 1e5);                  // default K_N
-  EXPECT_DOUBLE_EQ(s.material.k_r, 10.0);           // default 1e-4 K_N a^2
-  EXPECT_DOUBLE_EQ(s.program.pressure, 0.01);       // P = P* F0 / a
+  EXPECT_EQ(s.material.k_t, 1e5);              // default K_N
+  EXPECT_DOUBLE_EQ(s.material.k_r, 10.0);      // default 1e-4 K_N a^2
+  EXPECT_DOUBLE_EQ(s.program.pressure, 0.01);  // P = P* F0 / a
   EXPECT_TRUE(s.program.stop_on_failure);
   EXPECT_EQ(s.output.directory, "out/default");
   ASSERT_EQ(s.sample.types.size(), 1u);
@@ -62,7 +62,7 @@ TEST(Scene, ShippedCohesionlessScene) {
   EXPECT_EQ(s.sample.n, 200);
   EXPECT_DOUBLE_EQ(s.program.pressure, 10.0);  // 1e-4 K_N
   EXPECT_DOUBLE_EQ(s.inertial_time(), std::sqrt(1.0 / 10.0));
-  EXPECT_DOUBLE_EQ(s.force_scale(), 10.0);     // P a > F0 = 0
+  EXPECT_DOUBLE_EQ(s.force_scale(), 10.0);  // P a > F0 = 0
   EXPECT_EQ(s.output.directory, "out/cohesionless_small");
   ASSERT_EQ(s.sample.types.size(), 1u);
   EXPECT_EQ(s.sample.types[0], SampleType::cohesionless);  // the only preparation without adhesion
@@ -90,8 +90,7 @@ TEST(Scene, DefaultsApplied) {
 }
 
 TEST(Scene, StiffnessDefaultsFollowKNAndDmax) {
-  const Scene s = parse_scene("[material]\nK_N = 2e5\n[grains]\nd_max = 2\nd_min = 1\n" + kProgram,
-                              "t.toml");
+  const Scene s = parse_scene("[material]\nK_N = 2e5\n[grains]\nd_max = 2\nd_min = 1\n" + kProgram, "t.toml");
   EXPECT_EQ(s.material.k_t, 2e5);
   EXPECT_DOUBLE_EQ(s.material.k_r, 1e-4 * 2e5 * 4.0);
   const Scene given = parse_scene("[material]\nK_T = 3e4\nK_R = 0\n" + kProgram, "t.toml");
@@ -169,16 +168,16 @@ TEST(Scene, StableDtFraction) {
 TEST(Scene, FewestDisksFollowTheNeighborCutoff) {
   EXPECT_EQ(parse_scene("[sample]\nN = 10\n" + kProgram, "t.toml").sample.n, 10);
   const std::string nine = error_of("[sample]\nN = 9\n" + kProgram);
-  for (const char* part : {"sample.N = 9 is out of range", "[10, 100000000]", "d_max + D0 + skin = 1.101",
-                           "densest packing"})
+  for (const char* part :
+       {"sample.N = 9 is out of range", "[10, 100000000]", "d_max + D0 + skin = 1.101", "densest packing"})
     EXPECT_NE(nine.find(part), std::string::npos) << "missing '" << part << "' in: " << nine;
   // A wider skin and range need more disks; without adhesion D0 does not count.
-  EXPECT_NE(error_of("[material]\nD0 = 0.5\n[numerics]\nskin = 0.5\n[sample]\nN = 20\n" + kProgram)
-                .find("[32, 100000000]"),
-            std::string::npos);
-  EXPECT_EQ(parse_scene("[material]\nF0 = 0\nD0 = 5\n[sample]\nN = 10\n[program]\nP_over_KN = 1e-4\n", "t.toml")
-                .sample.n,
-            10);
+  EXPECT_NE(
+      error_of("[material]\nD0 = 0.5\n[numerics]\nskin = 0.5\n[sample]\nN = 20\n" + kProgram).find("[32, 100000000]"),
+      std::string::npos);
+  EXPECT_EQ(
+      parse_scene("[material]\nF0 = 0\nD0 = 5\n[sample]\nN = 10\n[program]\nP_over_KN = 1e-4\n", "t.toml").sample.n,
+      10);
 }
 
 TEST(Scene, MissingFile) {
@@ -186,8 +185,7 @@ TEST(Scene, MissingFile) {
     load_scene("/nonexistent/scene.toml");
     FAIL() << "no SceneError";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot read scene file '/nonexistent/scene.toml'"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("cannot read scene file '/nonexistent/scene.toml'"), std::string::npos)
         << e.what();
   }
 }
@@ -220,111 +218,116 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"UnknownTable", "[materials]\nK_N = 1\n" + P, {"unknown table 'materials'"}},
         BadInput{"UnknownRootKey", "N = 3\n" + P, {"unknown key 'N'"}},
         BadInput{"TableNotTable", "material = 3\n" + P, {"'material' must be a table"}},
-        BadInput{"StringForNumber", "[material]\nK_N = \"big\"\n" + P,
-                 {"material.K_N must be a number", "string"}},
+        BadInput{"StringForNumber", "[material]\nK_N = \"big\"\n" + P, {"material.K_N must be a number", "string"}},
         BadInput{"BoolForNumber", "[material]\nmu = true\n" + P, {"material.mu must be a number"}},
-        BadInput{"FloatForInteger", "[sample]\nN = 1400.0\n" + P,
-                 {"sample.N must be an integer", "floating-point"}},
+        BadInput{"FloatForInteger", "[sample]\nN = 1400.0\n" + P, {"sample.N must be an integer", "floating-point"}},
         BadInput{"NotFinite", "[material]\nmu = inf\n" + P, {"material.mu = inf", "finite"}},
-        BadInput{"NegativeKN", "[material]\nK_N = -1\n" + P,
-                 {"material.K_N = -1 is out of range", "(0, inf)"}},
+        BadInput{"NegativeKN", "[material]\nK_N = -1\n" + P, {"material.K_N = -1 is out of range", "(0, inf)"}},
         BadInput{"ZeroKT", "[material]\nK_T = 0\n" + P, {"material.K_T = 0", "(0, inf)"}},
         BadInput{"NegativeKR", "[material]\nK_R = -1\n" + P, {"material.K_R = -1", "[0, inf)"}},
         BadInput{"NegativeMu", "[material]\nmu = -0.1\n" + P, {"material.mu = -0.1", "[0, inf)"}},
         BadInput{"NegativeMuR", "[material]\nmu_R = -1\n" + P, {"material.mu_R = -1", "[0, inf)"}},
         BadInput{"ENZero", "[material]\ne_N = 0\n" + P, {"material.e_N = 0", "(0, 1]"}},
-        BadInput{"ENAboveOne", "[material]\ne_N = 1.5\n" + P,
-                 {"material.e_N = 1.5 is out of range: allowed (0, 1]"}},
-        BadInput{"TangentialDampingAboveOne", "[material]\ntangential_damping = 2\n" + P,
+        BadInput{"ENAboveOne", "[material]\ne_N = 1.5\n" + P, {"material.e_N = 1.5 is out of range: allowed (0, 1]"}},
+        BadInput{"TangentialDampingAboveOne",
+                 "[material]\ntangential_damping = 2\n" + P,
                  {"material.tangential_damping = 2", "[0, 1]"}},
-        BadInput{"NegativeRollingDamping", "[material]\nrolling_damping = -0.1\n" + P,
+        BadInput{"NegativeRollingDamping",
+                 "[material]\nrolling_damping = -0.1\n" + P,
                  {"material.rolling_damping = -0.1", "[0, 1]"}},
         BadInput{"NegativeF0", "[material]\nF0 = -1\n" + P, {"material.F0 = -1", "[0, inf)"}},
-        BadInput{"ZeroD0WithAdhesion", "[material]\nD0 = 0\n" + P,
-                 {"material.D0 = 0", "(0, inf) when F0 > 0"}},
+        BadInput{"ZeroD0WithAdhesion", "[material]\nD0 = 0\n" + P, {"material.D0 = 0", "(0, inf) when F0 > 0"}},
         BadInput{"ZeroDmax", "[grains]\nd_max = 0\n" + P, {"grains.d_max = 0", "(0, inf)"}},
-        BadInput{"DminAboveDmax", "[grains]\nd_min = 1.5\n" + P,
-                 {"grains.d_min = 1.5", "(0, d_max = 1]"}},
+        BadInput{"DminAboveDmax", "[grains]\nd_min = 1.5\n" + P, {"grains.d_min = 1.5", "(0, d_max = 1]"}},
         BadInput{"ZeroDmin", "[grains]\nd_min = 0\n" + P, {"grains.d_min = 0", "(0, d_max"}},
         BadInput{"ZeroMass", "[grains]\nmass_max = 0\n" + P, {"grains.mass_max = 0", "(0, inf)"}},
         BadInput{"NTooSmall", "[sample]\nN = 1\n" + P, {"sample.N = 1", "[2, 100000000]"}},
-        BadInput{"NTooFewForTheCell", "[sample]\nN = 3\n" + P,
+        BadInput{"NTooFewForTheCell",
+                 "[sample]\nN = 3\n" + P,
                  {"sample.N = 3 is out of range", "[10, 100000000]", "neighbor cutoff"}},
         BadInput{"NTooLarge", "[sample]\nN = 200000000\n" + P, {"sample.N = 200000000", "[2,"}},
-        BadInput{"SampleType", "[sample]\ntype = \"grid\"\n" + P,
+        BadInput{"SampleType",
+                 "[sample]\ntype = \"grid\"\n" + P,
                  {"sample.type = \"grid\"", "\"type1\" | \"type2\" | \"cohesionless\""}},
         BadInput{"SampleTypeNotAString", "[sample]\ntype = 3\n" + P, {"sample.type", "a string or an array"}},
-        BadInput{"CohesionlessTypeWithAdhesion", "[sample]\ntype = \"cohesionless\"\n" + P,
+        BadInput{"CohesionlessTypeWithAdhesion",
+                 "[sample]\ntype = \"cohesionless\"\n" + P,
                  {"sample.type = \"cohesionless\" needs material.F0 = 0"}},
-        BadInput{"Type2WithoutAdhesion", "[material]\nF0 = 0\n[sample]\ntype = \"type2\"\n[program]\nP_over_KN = 1e-4\n",
+        BadInput{"Type2WithoutAdhesion",
+                 "[material]\nF0 = 0\n[sample]\ntype = \"type2\"\n[program]\nP_over_KN = 1e-4\n",
                  {"sample.type = \"type2\" needs adhesion"}},
         BadInput{"ZeroSamples", "[sample]\nsamples = 0\n" + P, {"sample.samples = 0", "[1,"}},
         BadInput{"NegativeSweeps", "[sample]\nmc_sweeps = -1\n" + P, {"sample.mc_sweeps = -1", "[0,"}},
         BadInput{"ZeroV0", "[sample]\nV0_over_Vstar = 0\n" + P, {"sample.V0_over_Vstar = 0", "(0, inf)"}},
-        BadInput{"TopBelowStart", "[program]\nP_star = 0.1\nP_star_max = 0.01\n",
+        BadInput{"TopBelowStart",
+                 "[program]\nP_star = 0.1\nP_star_max = 0.01\n",
                  {"program.P_star_max = 0.01", "[program.P_star = 0.1, inf)"}},
-        BadInput{"TopInAnotherUnit", "[program]\nP_star = 0.1\nP_max = 1\n",
+        BadInput{"TopInAnotherUnit",
+                 "[program]\nP_star = 0.1\nP_max = 1\n",
                  {"program.P_max does not match the unit of program.P_star"}},
-        BadInput{"CycleOutsideTheProgram", "[program]\nP_star = 0.01\nP_star_max = 1\ncycles = [2]\n",
+        BadInput{"CycleOutsideTheProgram",
+                 "[program]\nP_star = 0.01\nP_star_max = 1\ncycles = [2]\n",
                  {"program.cycles = 2", "(0.01, 1)"}},
-        BadInput{"CyclesNotNumbers", "[program]\nP_star = 0.01\nP_star_max = 1\ncycles = [\"a\"]\n",
+        BadInput{"CyclesNotNumbers",
+                 "[program]\nP_star = 0.01\nP_star_max = 1\ncycles = [\"a\"]\n",
                  {"program.cycles", "array of finite numbers"}},
-        BadInput{"ZeroStepsPerDecade", "[program]\nP_star = 0.01\nsteps_per_decade = 0\n",
+        BadInput{"ZeroStepsPerDecade",
+                 "[program]\nP_star = 0.01\nsteps_per_decade = 0\n",
                  {"program.steps_per_decade = 0", "[1,"}},
-        BadInput{"DecompressNotABoolean", "[program]\nP_star = 0.01\ndecompress = 1\n",
-                 {"program.decompress", "a boolean"}},
+        BadInput{
+            "DecompressNotABoolean", "[program]\nP_star = 0.01\ndecompress = 1\n", {"program.decompress", "a boolean"}},
         BadInput{"LocalDampingOne", "[numerics]\nlocal_damping = 1\n" + P, {"numerics.local_damping = 1", "[0, 1)"}},
-        BadInput{"StepwiseFromZero", "[program]\nP_star = 0\nP_star_max = 1\n",
+        BadInput{"StepwiseFromZero",
+                 "[program]\nP_star = 0\nP_star_max = 1\n",
                  {"program.P_star = 0 cannot start a stepwise compression"}},
-        BadInput{"PhiTooLarge", "[sample]\nphi = 0.6\n" + P,
+        BadInput{"PhiTooLarge",
+                 "[sample]\nphi = 0.6\n" + P,
                  {"sample.phi = 0.6", "(0, 0.5]", "random sequential insertion"}},
-        BadInput{"PhiAboveHexagonal", "[sample]\nphi = 0.95\n" + P,
-                 {"sample.phi = 0.95", "(0, 0.5]", "0.9069"}},
+        BadInput{"PhiAboveHexagonal", "[sample]\nphi = 0.95\n" + P, {"sample.phi = 0.95", "(0, 0.5]", "0.9069"}},
         BadInput{"PhiZero", "[sample]\nphi = 0\n" + P, {"sample.phi = 0", "(0, 0.5]"}},
         BadInput{"NegativeSeed", "[sample]\nseed = -1\n" + P, {"sample.seed = -1", "[0,"}},
         BadInput{"NoProgram", "", {"no pressure given", "program.P_star", "program.P_over_KN"}},
         BadInput{"NoPressure", "[program]\nmax_time = 10\n", {"no pressure given", "program.P "}},
-        BadInput{"TwoPressures", "[program]\nP_star = 0.01\nP = 3\n",
+        BadInput{"TwoPressures",
+                 "[program]\nP_star = 0.01\nP = 3\n",
                  {"program.P_star and program.P are given", "exactly one"}},
-        BadInput{"PStarWithoutAdhesion", "[material]\nF0 = 0\n" + P,
-                 {"program.P_star", "material.F0 > 0", "P_over_KN"}},
-        BadInput{"NegativePressure", "[program]\nP_over_KN = -1e-5\n",
-                 {"program.P_over_KN = -1e-05", "[0, inf)"}},
-        BadInput{"CohesionlessZeroPressure", "[material]\nF0 = 0\n[program]\nP = 0\n",
-                 {"cohesionless", "P > 0"}},
+        BadInput{
+            "PStarWithoutAdhesion", "[material]\nF0 = 0\n" + P, {"program.P_star", "material.F0 > 0", "P_over_KN"}},
+        BadInput{"NegativePressure", "[program]\nP_over_KN = -1e-5\n", {"program.P_over_KN = -1e-05", "[0, inf)"}},
+        BadInput{"CohesionlessZeroPressure", "[material]\nF0 = 0\n[program]\nP = 0\n", {"cohesionless", "P > 0"}},
         BadInput{"ZeroMaxTime", P + "max_time = 0\n", {"program.max_time = 0", "(0, inf)"}},
-        BadInput{"OnFailure", P + "on_failure = \"retry\"\n",
-                 {"program.on_failure = \"retry\"", "\"stop\" | \"continue\""}},
+        BadInput{
+            "OnFailure", P + "on_failure = \"retry\"\n", {"program.on_failure = \"retry\"", "\"stop\" | \"continue\""}},
         BadInput{"ProgramType", P + "type = \"shear\"\n", {"program.type", "\"compress\""}},
-        BadInput{"DtBeyondStability", "[numerics]\ndt_fraction = 0.5\n" + P,
+        BadInput{"DtBeyondStability",
+                 "[numerics]\ndt_fraction = 0.5\n" + P,
                  {"numerics.dt_fraction = 0.5", "(0, 0.2339]", "stability estimate"}},
-        BadInput{"DtBeyondDampedNormalMode", "[numerics]\ndt_fraction = 0.3\n" + P,
+        BadInput{"DtBeyondDampedNormalMode",
+                 "[numerics]\ndt_fraction = 0.3\n" + P,
                  {"numerics.dt_fraction = 0.3", "(0, 0.2339]", "stability estimate"}},
         BadInput{"DtZero", "[numerics]\ndt_fraction = 0\n" + P, {"numerics.dt_fraction = 0"}},
-        BadInput{"DefaultDtUnstable", "[material]\nmu_R = 0.1\nK_R = 1e7\n" + P,
+        BadInput{"DefaultDtUnstable",
+                 "[material]\nmu_R = 0.1\nK_R = 1e7\n" + P,
                  {"numerics.dt_fraction = 0.05", "default value", "stability estimate"}},
         BadInput{"ZeroSkin", "[numerics]\nskin = 0\n" + P, {"numerics.skin = 0", "(0, inf)"}},
-        BadInput{"ZeroInertiaNumber", "[numerics]\ninertia_number = 0\n" + P,
-                 {"numerics.inertia_number = 0", "(0, inf)"}},
-        BadInput{"ZeroCellMass", "[numerics]\ncell_mass = 0\n" + P,
-                 {"numerics.cell_mass = 0", "(0, inf)"}},
-        BadInput{"NegativeCellDamping", "[numerics]\ncell_damping = -1\n" + P,
-                 {"numerics.cell_damping = -1", "[0, inf)"}},
-        BadInput{"ZeroCheckEvery", "[numerics]\ncheck_every = 0\n" + P,
-                 {"numerics.check_every = 0", "[1, 2147483647]"}},
-        BadInput{"ZeroForceTolerance", "[equilibrium]\nforce = 0\n" + P,
-                 {"equilibrium.force = 0", "(0, inf)"}},
-        BadInput{"ZeroMomentTolerance", "[equilibrium]\nmoment = 0\n" + P,
-                 {"equilibrium.moment = 0", "(0, inf)"}},
-        BadInput{"NegativeStressTolerance", "[equilibrium]\nstress = -1e-5\n" + P,
+        BadInput{
+            "ZeroInertiaNumber", "[numerics]\ninertia_number = 0\n" + P, {"numerics.inertia_number = 0", "(0, inf)"}},
+        BadInput{"ZeroCellMass", "[numerics]\ncell_mass = 0\n" + P, {"numerics.cell_mass = 0", "(0, inf)"}},
+        BadInput{
+            "NegativeCellDamping", "[numerics]\ncell_damping = -1\n" + P, {"numerics.cell_damping = -1", "[0, inf)"}},
+        BadInput{
+            "ZeroCheckEvery", "[numerics]\ncheck_every = 0\n" + P, {"numerics.check_every = 0", "[1, 2147483647]"}},
+        BadInput{"ZeroForceTolerance", "[equilibrium]\nforce = 0\n" + P, {"equilibrium.force = 0", "(0, inf)"}},
+        BadInput{"ZeroMomentTolerance", "[equilibrium]\nmoment = 0\n" + P, {"equilibrium.moment = 0", "(0, inf)"}},
+        BadInput{"NegativeStressTolerance",
+                 "[equilibrium]\nstress = -1e-5\n" + P,
                  {"equilibrium.stress = -1e-05", "(0, inf)"}},
-        BadInput{"ZeroKineticTolerance", "[equilibrium]\nkinetic = 0\n" + P,
-                 {"equilibrium.kinetic = 0", "(0, inf)"}},
+        BadInput{"ZeroKineticTolerance", "[equilibrium]\nkinetic = 0\n" + P, {"equilibrium.kinetic = 0", "(0, inf)"}},
         BadInput{"EmptyOutputDirectory", "[output]\ndirectory = \"\"\n" + P, {"output.directory", "non-empty"}},
         BadInput{"OldOutputFileKey", "[output]\nfile = \"x.h5\"\n" + P, {"unknown key 'output.file'", "directory"}},
-        BadInput{"ZeroTimeseriesEvery", "[output]\ntimeseries_every = 0\n" + P,
-                 {"output.timeseries_every = 0", "[1,"}},
-        BadInput{"NegativeProgressSeconds", "[output]\nprogress_seconds = -1\n" + P,
+        BadInput{"ZeroTimeseriesEvery", "[output]\ntimeseries_every = 0\n" + P, {"output.timeseries_every = 0", "[1,"}},
+        BadInput{"NegativeProgressSeconds",
+                 "[output]\nprogress_seconds = -1\n" + P,
                  {"output.progress_seconds = -1", "[0, inf)"}}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
 

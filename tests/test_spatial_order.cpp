@@ -14,7 +14,7 @@ ParticleSnapshot shuffled_grid(int n) {
   ParticleSnapshot p;
   p.resize(n * n);
   for (int k = 0; k < n * n; ++k) {
-    const int shuffled = int((long long)(k) * 7919 % (n * n));  // 7919 is prime: a bijection
+    const int shuffled = int((long long)(k)*7919 % (n * n));  // 7919 is prime: a bijection
     p.sx[shuffled] = (k % n + 0.5) / n;
     p.sy[shuffled] = (k / n + 0.5) / n;
     p.diameter[shuffled] = 1.0;

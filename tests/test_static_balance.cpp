@@ -32,9 +32,9 @@ TEST(StaticBalance, NormalDashpotMeasuredApartFromTheStaticForce) {
   s.v = 2e-4;
   StepTotals totals;
   const StaticBalance b = balance_of(s, &totals);
-  const double f_static = s.p.k_n * s.overlap - s.p.f0;       // elastic + adhesion, repulsive
+  const double f_static = s.p.k_n * s.overlap - s.p.f0;            // elastic + adhesion, repulsive
   const double alpha = 2.0 * s.p.zeta * std::sqrt(0.5 * s.p.k_n);  // unit masses: m_ij = 1/2
-  const double f_dashpot = alpha * s.v;                             // -alpha dh/dt, attractive
+  const double f_dashpot = alpha * s.v;                            // -alpha dh/dt, attractive
   EXPECT_NEAR(b.max_force, std::abs(f_static), 1e-9);
   EXPECT_NEAR(b.max_dashpot_force, f_dashpot, 1e-9);
   EXPECT_NEAR(totals.max_force, std::abs(f_static - f_dashpot), 1e-9);

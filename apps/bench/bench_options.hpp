@@ -17,7 +17,7 @@ struct BenchOptions {
   bool scalar_pairs = false;   // the scalar pair loop even where the build has the AVX-512 one
   bool moduli = false;         // the moduli benchmark instead of the step kernels
   std::vector<int> moduli_sizes{1400, 5600, 10976, 98784, 113400};
-  bool render = false;         // the rendering benchmark instead
+  bool render = false;  // the rendering benchmark instead
   std::vector<int> render_sizes{10976, 98784, 113400};
   int render_width = 2048;
   // Child mode: one measurement of the step kernels in this process.

@@ -35,11 +35,11 @@ int moduli_bench(const BenchOptions& o) {
     const double network_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const ModuliResult m = compute_moduli(net, {});
     const double total = network_s + m.assembly_seconds + m.factorization_seconds + m.solve_seconds;
-    fmt::print("{:>6} {:>7} {:>8} {:>7} {:>10.3f} {:>10.3f} {:>9.3f} {:>8.3f} {:>8.3f} {:>11.1f} {:>11.1f} {:>11.5g} "
-               "{:>11.5g}{}\n",
-               n, m.bonds, m.rattlers, m.dofs, network_s, m.assembly_seconds, m.factorization_seconds,
-               m.solve_seconds, total, m.factor_memory / 1048576.0, max_rss_mib(), m.bulk, m.shear,
-               m.stable ? "" : "  UNSTABLE at " + m.failed_dof);
+    fmt::print(
+        "{:>6} {:>7} {:>8} {:>7} {:>10.3f} {:>10.3f} {:>9.3f} {:>8.3f} {:>8.3f} {:>11.1f} {:>11.1f} {:>11.5g} "
+        "{:>11.5g}{}\n",
+        n, m.bonds, m.rattlers, m.dofs, network_s, m.assembly_seconds, m.factorization_seconds, m.solve_seconds, total,
+        m.factor_memory / 1048576.0, max_rss_mib(), m.bulk, m.shear, m.stable ? "" : "  UNSTABLE at " + m.failed_dof);
     std::fflush(stdout);
   }
   return kExitSuccess;

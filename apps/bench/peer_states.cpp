@@ -66,7 +66,8 @@ SystemState with_contacts(const PeerState& peer, const ContactParams& p) {
           if (j <= i) continue;
           double rx, ry;
           cell.separation(st.particles.sx[i], st.particles.sy[i], st.particles.sx[j], st.particles.sy[j], rx, ry);
-          if (std::hypot(rx, ry) < 0.5 * (st.particles.diameter[i] + st.particles.diameter[j])) partners[i].push_back(j);
+          if (std::hypot(rx, ry) < 0.5 * (st.particles.diameter[i] + st.particles.diameter[j]))
+            partners[i].push_back(j);
         }
       }
     }
@@ -77,12 +78,7 @@ SystemState with_contacts(const PeerState& peer, const ContactParams& p) {
       double rx, ry;
       cell.separation(st.particles.sx[i], st.particles.sy[i], st.particles.sx[j], st.particles.sy[j], rx, ry);
       const double h = std::hypot(rx, ry) - 0.5 * (st.particles.diameter[i] + st.particles.diameter[j]);
-      st.contacts.i.push_back(i);
-      st.contacts.j.push_back(j);
-      st.contacts.state.push_back(kContact);
-      st.contacts.normal_force.push_back(-p.k_n * h);
-      st.contacts.tangential_force.push_back(0.0);
-      st.contacts.rolling_moment.push_back(0.0);
+      st.contacts.normal_force[st.contacts.add_pair(i, j, kContact)] = -p.k_n * h;
     }
   }
   return st;

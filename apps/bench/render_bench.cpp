@@ -10,8 +10,8 @@
 #include "bench/peer_states.hpp"
 #include "bench/workloads.hpp"
 #include "exit_codes.hpp"
-#include "render/gl_renderer.hpp"
 #include "host/pictures/network_picture.hpp"
+#include "render/gl_renderer.hpp"
 #include "render/png_writer.hpp"
 
 namespace cohdem::app {

@@ -66,7 +66,8 @@ JointConsolidationFit fit_consolidation_jointly(const std::vector<CompressionCur
   for (std::size_t c = 0; c < curves.size(); ++c)
     for (std::size_t k = 0; k < curves[c].x.size(); ++k) {
       if (curves[c].x[k] < f.p0) continue;
-      const double r = consolidation_curve(curves[c].x[k], f.lambda, f.phi_m, f.alpha, f.p0, a.phi0[c]) - 1 / curves[c].phi[k];
+      const double r =
+          consolidation_curve(curves[c].x[k], f.lambda, f.phi_m, f.alpha, f.p0, a.phi0[c]) - 1 / curves[c].phi[k];
       squares += r * r;
       ++points;
     }
@@ -83,7 +84,8 @@ JointConsolidationFit fit_consolidation_jointly(const std::vector<CompressionCur
     std::vector<int> count(n, 0);
     for (int k = 0; k < n; ++k) ++count[rng() % n];
     draw(curves, profile, count, drawn, start);
-    const consolidation::Average r = consolidation::average_over_p0(drawn, consolidation::refit_profile(drawn, start, relevant));
+    const consolidation::Average r =
+        consolidation::average_over_p0(drawn, consolidation::refit_profile(drawn, start, relevant));
     if (!std::isfinite(r.lambda)) continue;  // a replicate whose fit failed everywhere
     lambda.push_back(r.lambda);
     phi_m.push_back(r.phi_m);

@@ -16,10 +16,10 @@ constexpr int kMaxIterations = 1000;
 // steep as regime II would fit regime II's straight part as well as the formula does, and P0
 // would drift up that straight part with nothing in the data to hold it.
 constexpr double kGentlest = 0.7;
-constexpr int kGridPerStep = 3;       // grid points of ln P0 per step of the data's ln x
-constexpr int kRefinements = 2;       // halvings of that step where the likelihood is
+constexpr int kGridPerStep = 3;                     // grid points of ln P0 per step of the data's ln x
+constexpr int kRefinements = 2;                     // halvings of that step where the likelihood is
 const double kRefinedLikelihood = std::exp(-10.0);  // above this fraction of its largest value
-constexpr double kLogAlphaBound = 4;  // alpha within [0.018, 55]: the fits never need more
+constexpr double kLogAlphaBound = 4;                // alpha within [0.018, 55]: the fits never need more
 // A grid point this much less likely than the best (cost higher by 100 s^2) stays out of the
 // bootstrap: resampling the same residuals moves cost differences by about 2 sqrt(100) s^2.
 const double kIrrelevantWeight = std::exp(-50.0);
@@ -166,8 +166,7 @@ ProfilePoint fit_at(const std::vector<Curve>& curves, const ProfilePoint& start)
         descent(i) = 0;
       }
       Eigen::VectorXd trial = q - a.ldlt().solve(descent);
-      for (std::size_t c = 0; c < curves.size(); ++c)
-        trial(4 + 2 * c) = std::clamp(trial(4 + 2 * c), 0.0, kGentlest);
+      for (std::size_t c = 0; c < curves.size(); ++c) trial(4 + 2 * c) = std::clamp(trial(4 + 2 * c), 0.0, kGentlest);
       if (problem.valid(trial)) {
         const Eigen::VectorXd rt = problem.residuals(trial, trial_jac);
         const double trial_cost = rt.squaredNorm();

@@ -21,7 +21,7 @@ struct ProfilePoint {
   double log_p0 = 0;
   double lambda = 0, inverse_phi_m = 0, log_alpha = 0;
   std::vector<double> inverse_phi0, slope_fraction;  // per curve; s = lambda slope_fraction
-  double cost = 0;  // weighted sum of squared residuals
+  double cost = 0;                                   // weighted sum of squared residuals
   bool converged = false;
 };
 

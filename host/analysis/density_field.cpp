@@ -97,7 +97,8 @@ PowerLawFit fit_power_law(const ScatteringFunction& s, double a) {
   if (peak < 0) return f;
   // The plateau reaches as far as I stays within 80% of its top.
   int edge = peak;
-  while (edge + 1 < int(s.k.size()) && s.k[edge + 1] < k_top && s.intensity[edge + 1] >= 0.8 * s.intensity[peak]) ++edge;
+  while (edge + 1 < int(s.k.size()) && s.k[edge + 1] < k_top && s.intensity[edge + 1] >= 0.8 * s.intensity[peak])
+    ++edge;
   f.k_lo = 1.5 * s.k[edge];
   f.k_hi = k_top;
   std::vector<double> x, y;

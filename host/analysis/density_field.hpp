@@ -18,9 +18,9 @@ struct MeshSettings {
 
 struct Mesh {
   int nx = 0, ny = 0;
-  double hx = 1, hy = 1;          // cell sizes
-  std::vector<double> coverage;   // covered fraction of each cell, row-major (y * nx + x)
-  double mean() const;            // the mesh's solid fraction
+  double hx = 1, hy = 1;         // cell sizes
+  std::vector<double> coverage;  // covered fraction of each cell, row-major (y * nx + x)
+  double mean() const;           // the mesh's solid fraction
 };
 
 Mesh indicator_mesh(const SystemState& state, const MeshSettings& settings);
@@ -35,7 +35,7 @@ ScatteringFunction scattering_function(const Mesh& mesh);
 struct PowerLawFit {
   double d_f = NAN, d_f_error = NAN;  // I ~ prefactor k^-d_F over [k_lo, k_hi]
   double prefactor = NAN, k_lo = NAN, k_hi = NAN;
-  double xi = NAN, xi_error = NAN;    // 2 pi / k_c, k_c where the power law meets the plateau
+  double xi = NAN, xi_error = NAN;  // 2 pi / k_c, k_c where the power law meets the plateau
 };
 
 // The plateau: the largest I at k < pi / a, and the shells after it within 80% of it, up to

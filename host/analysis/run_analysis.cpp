@@ -40,8 +40,8 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
   for (int k = 0; k < n; ++k) {
     StateRecord r = RunFile::read_state(path, k);
     if (r.criteria.all()) {
-      const StateAnalysis a = analyze_state(r.state, has_previous ? &previous.state : nullptr,
-                                            analysis_settings(scene, r.state.pressure));
+      const StateAnalysis a =
+          analyze_state(r.state, has_previous ? &previous.state : nullptr, analysis_settings(scene, r.state.pressure));
       // The compression branch with P > 0: the consolidation curve.
       if (r.branch == Branch::compression && a.pressure_reduced > 0 &&
           (pressures.empty() || a.pressure_reduced > pressures.back())) {

@@ -13,9 +13,9 @@ namespace cohdem {
 
 struct RunAnalysis {
   std::vector<std::pair<int, StateAnalysis>> states;  // (state index, its analysis)
-  std::vector<std::string> labels;                     // of those states
-  CompressionCurve compression;                        // the states the fit is made from
-  ConsolidationFit fit;                                // empty (points = 0) when too few states
+  std::vector<std::string> labels;                    // of those states
+  CompressionCurve compression;                       // the states the fit is made from
+  ConsolidationFit fit;                               // empty (points = 0) when too few states
   std::string pressure_name;
 };
 

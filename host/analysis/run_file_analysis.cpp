@@ -8,24 +8,37 @@ using namespace run_file_detail;
 namespace {
 
 void replace_group(const Io& io, hid_t parent, const char* name) {
-  if (H5Lexists(parent, name, H5P_DEFAULT) > 0) io.check(H5Ldelete(parent, name, H5P_DEFAULT), std::string("replacing ") + name);
+  if (H5Lexists(parent, name, H5P_DEFAULT) > 0)
+    io.check(H5Ldelete(parent, name, H5P_DEFAULT), std::string("replacing ") + name);
 }
 
 void write_state_analysis(const Io& io, hid_t state, const StateAnalysis& a, const std::string& pressure_name) {
   replace_group(io, state, "analysis");
   Handle g = create_group(io, state, "analysis");
-  const std::pair<const char*, double> scalars[] = {
-      {"pressure_reduced", a.pressure_reduced}, {"phi", a.summary.phi}, {"z", a.summary.z},
-      {"z_plus", a.summary.z_plus}, {"z_minus", a.summary.z_minus}, {"z_zero", a.summary.z_zero}, {"x22", a.x22}, {"x0", a.x0}, {"z_star", a.z_star},
-      {"mean_fn", a.mean_fn}, {"mean_fn_predicted", a.mean_fn_predicted}, {"phi_mesh", a.density.phi_mesh},
-      {"d_F", a.density.fit.d_f}, {"d_F_error", a.density.fit.d_f_error}, {"xi", a.density.fit.xi},
-      {"xi_error", a.density.fit.xi_error}, {"xi_pores", a.density.pores.xi_prime},
-      {"I_fit_prefactor", a.density.fit.prefactor}};
+  const std::pair<const char*, double> scalars[] = {{"pressure_reduced", a.pressure_reduced},
+                                                    {"phi", a.summary.phi},
+                                                    {"z", a.summary.z},
+                                                    {"z_plus", a.summary.z_plus},
+                                                    {"z_minus", a.summary.z_minus},
+                                                    {"z_zero", a.summary.z_zero},
+                                                    {"x22", a.x22},
+                                                    {"x0", a.x0},
+                                                    {"z_star", a.z_star},
+                                                    {"mean_fn", a.mean_fn},
+                                                    {"mean_fn_predicted", a.mean_fn_predicted},
+                                                    {"phi_mesh", a.density.phi_mesh},
+                                                    {"d_F", a.density.fit.d_f},
+                                                    {"d_F_error", a.density.fit.d_f_error},
+                                                    {"xi", a.density.fit.xi},
+                                                    {"xi_error", a.density.fit.xi_error},
+                                                    {"xi_pores", a.density.pores.xi_prime},
+                                                    {"I_fit_prefactor", a.density.fit.prefactor}};
   for (const auto& [name, value] : scalars) write_attr(io, g, name, &value);
   const std::pair<const char*, int> counts[] = {
-      {"distant", a.summary.distant}, {"rattlers", a.rattlers}, {"maintained", a.changes.maintained},
-      {"destroyed", a.changes.destroyed}, {"created", a.changes.created}, {"mesh", a.density.nx},
-      {"pores", a.density.pores.count}, {"percolating_pores", a.density.pores.percolating}};
+      {"distant", a.summary.distant},       {"rattlers", a.rattlers},
+      {"maintained", a.changes.maintained}, {"destroyed", a.changes.destroyed},
+      {"created", a.changes.created},       {"mesh", a.density.nx},
+      {"pores", a.density.pores.count},     {"percolating_pores", a.density.pores.percolating}};
   for (const auto& [name, value] : counts) write_attr(io, g, name, &value);
   write_attr(io, g, "pressure_name", pressure_name);
   const double range[2] = {a.density.fit.k_lo, a.density.fit.k_hi};
@@ -41,10 +54,19 @@ void write_state_analysis(const Io& io, hid_t state, const StateAnalysis& a, con
 void write_fit(const Io& io, hid_t file, const ConsolidationFit& f) {
   replace_group(io, file, "analysis");
   Handle g = create_group(io, file, "analysis");
-  const std::pair<const char*, double> scalars[] = {
-      {"lambda", f.lambda}, {"lambda_error", f.lambda_error}, {"phi_M", f.phi_m}, {"phi_M_error", f.phi_m_error},
-      {"alpha", f.alpha}, {"alpha_error", f.alpha_error}, {"P0", f.p0}, {"phi0", f.phi0}, {"P1", f.p1},
-      {"rms", f.rms}, {"P0_error", f.p0_error}, {"phi0_error", f.phi0_error}, {"regime_I_slope", f.regime_i_slope}};
+  const std::pair<const char*, double> scalars[] = {{"lambda", f.lambda},
+                                                    {"lambda_error", f.lambda_error},
+                                                    {"phi_M", f.phi_m},
+                                                    {"phi_M_error", f.phi_m_error},
+                                                    {"alpha", f.alpha},
+                                                    {"alpha_error", f.alpha_error},
+                                                    {"P0", f.p0},
+                                                    {"phi0", f.phi0},
+                                                    {"P1", f.p1},
+                                                    {"rms", f.rms},
+                                                    {"P0_error", f.p0_error},
+                                                    {"phi0_error", f.phi0_error},
+                                                    {"regime_I_slope", f.regime_i_slope}};
   for (const auto& [name, value] : scalars) write_attr(io, g, name, &value);
   const int converged = f.converged;
   write_attr(io, g, "points", &f.points);

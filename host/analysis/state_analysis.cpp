@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "host/state/state_summary.hpp"
 #include "host/state/rattlers.hpp"
+#include "host/state/state_summary.hpp"
 #include "kernels/contact_law.hpp"
 
 namespace cohdem {

@@ -25,21 +25,21 @@ struct ContactChanges {
 ContactChanges contact_changes(const ContactSnapshot& before, const ContactSnapshot& after);
 
 struct StateAnalysis {
-  double pressure_reduced = 0;  // P* (or P / K_N without adhesion)
-  StateSummary summary;         // Phi, z, z+, z-, z0, distant pairs (loading_program.hpp)
-  double x22 = 0;               // fraction of contacts between two disks of coordination 2
-  int rattlers = 0;             // cohesionless states only (else 0)
-  double x0 = 0, z_star = 0;    // rattler fraction, backbone coordination z / (1 - x0)
+  double pressure_reduced = 0;                // P* (or P / K_N without adhesion)
+  StateSummary summary;                       // Phi, z, z+, z-, z0, distant pairs (loading_program.hpp)
+  double x22 = 0;                             // fraction of contacts between two disks of coordination 2
+  int rattlers = 0;                           // cohesionless states only (else 0)
+  double x0 = 0, z_star = 0;                  // rattler fraction, backbone coordination z / (1 - x0)
   double mean_fn = 0, mean_fn_predicted = 0;  // <F_N> over interacting pairs; 7 pi a P / (9 z Phi)
-  Histogram fn;                 // F_N in units of F0 (P a without adhesion)
-  Histogram fn_over_p;          // F_N / (P a), i.e. F_N / P* in units of F0
+  Histogram fn;                               // F_N in units of F0 (P a without adhesion)
+  Histogram fn_over_p;                        // F_N / (P a), i.e. F_N / P* in units of F0
   ContactChanges changes;
   DensityCorrelation density;
 };
 
 struct AnalysisSettings {
-  double zero_force = 0;        // |F_N| at or below it counts as zero
-  double f0 = 1, d_max = 1;     // adhesion force (0: cohesionless) and largest diameter
+  double zero_force = 0;     // |F_N| at or below it counts as zero
+  double f0 = 1, d_max = 1;  // adhesion force (0: cohesionless) and largest diameter
   double pressure_reduced = 0;
   int histogram_bins = 40;
   MeshSettings mesh;

@@ -18,12 +18,8 @@ void CellControl::half_kick(CellState& cell, const double stress[2][2], double d
   const double area = cell.length[0] * cell.length[1];
   for (int a = 0; a < 2; ++a) {
     switch (settings_.mode) {
-      case Mode::fixed:
-        cell.rate[a] = 0.0;
-        break;
-      case Mode::strain_rate:
-        cell.rate[a] = settings_.strain_rate[a] * cell.length[a];
-        break;
+      case Mode::fixed: cell.rate[a] = 0.0; break;
+      case Mode::strain_rate: cell.rate[a] = settings_.strain_rate[a] * cell.length[a]; break;
       case Mode::stress: {
         const double drive = area / cell.length[a] * (stress[a][a] - settings_.pressure) / settings_.mass;
         cell.rate[a] += 0.5 * dt * (drive - settings_.damping * cell.rate[a]);
@@ -48,8 +44,6 @@ void CellControl::begin_step(CellState& cell, const double stress[2][2], double 
   }
 }
 
-void CellControl::end_step(CellState& cell, const double stress[2][2], double dt) const {
-  half_kick(cell, stress, dt);
-}
+void CellControl::end_step(CellState& cell, const double stress[2][2], double dt) const { half_kick(cell, stress, dt); }
 
 }  // namespace cohdem

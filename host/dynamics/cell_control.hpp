@@ -2,18 +2,18 @@
 // Motion of the periodic cell: fixed, at a prescribed strain rate, or stress-controlled by a
 // Parrinello-Rahman-type equation  M d2L_a/dt2 = (A / L_a)(sigma_a - P) - M c dL_a/dt,
 // with the strain-rate cap |dL_a/dt| / L_a <= eps_dot_max (MODEL.md section 4).
-#include "kernels/periodic_cell.hpp"
 #include "host/state/system_state.hpp"
+#include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
 
 struct CellControlSettings {
   enum class Mode { fixed, strain_rate, stress };
   Mode mode = Mode::fixed;
-  double pressure = 0.0;             // imposed P (stress mode)
-  double mass = 1.0;                 // M, conjugate to the lengths
-  double damping = 0.0;              // c, rate of the optional viscous term
-  double max_strain_rate = 1e300;    // eps_dot_max
+  double pressure = 0.0;               // imposed P (stress mode)
+  double mass = 1.0;                   // M, conjugate to the lengths
+  double damping = 0.0;                // c, rate of the optional viscous term
+  double max_strain_rate = 1e300;      // eps_dot_max
   double strain_rate[2] = {0.0, 0.0};  // prescribed rates (strain_rate mode)
 };
 
@@ -24,8 +24,7 @@ class CellControl {
 
   // First half of the step: half-kick of the rates with the stress at t, then the cell at
   // mid-step (lengths and strain rates) and at the end of the step.
-  void begin_step(CellState& cell, const double stress[2][2], double dt, PeriodicCell& mid,
-                  PeriodicCell& after) const;
+  void begin_step(CellState& cell, const double stress[2][2], double dt, PeriodicCell& mid, PeriodicCell& after) const;
   // Second half-kick, with the stress at t + dt.
   void end_step(CellState& cell, const double stress[2][2], double dt) const;
 

@@ -17,8 +17,8 @@ std::string EquilibriumCheck::failed() const {
   return out;
 }
 
-EquilibriumCriterion::EquilibriumCriterion(const EquilibriumSpec& tol, double f1, double pressure,
-                                           double a, bool stress_controlled)
+EquilibriumCriterion::EquilibriumCriterion(const EquilibriumSpec& tol, double f1, double pressure, double a,
+                                           bool stress_controlled)
     : pressure_(pressure), stress_controlled_(stress_controlled) {
   force_tol_ = tol.force * f1;
   moment_tol_ = tol.moment * f1 * a;
@@ -33,8 +33,8 @@ EquilibriumCheck EquilibriumCriterion::check(const StepTotals& totals, const Sta
   c.max_moment = balance.max_moment;
   c.max_dashpot_force = balance.max_dashpot_force;
   c.max_dashpot_moment = balance.max_dashpot_moment;
-  c.stress_error = std::max(std::abs(balance.virial[0][0] / area - pressure_),
-                            std::abs(balance.virial[1][1] / area - pressure_));
+  c.stress_error =
+      std::max(std::abs(balance.virial[0][0] / area - pressure_), std::abs(balance.virial[1][1] / area - pressure_));
   // A disk with no interacting pair spins freely forever (nothing can brake it) and carries no
   // force: its spin does not count against equilibrium (docs/NUMERICS.md).
   c.kinetic_per_grain = (totals.kinetic_translation + totals.kinetic_rotation - totals.free_rotation) / n_particles;

@@ -2,8 +2,8 @@
 // The equilibrium criterion of MODEL.md section 5 as one object with explicit tolerances.
 #include <string>
 
-#include "kernels/dem_core.hpp"
 #include "host/scene/scene.hpp"
+#include "kernels/dem_core.hpp"
 
 namespace cohdem {
 
@@ -21,8 +21,7 @@ class EquilibriumCriterion {
  public:
   // Tolerances in units of the force scale F1 (Scene::force_scale) and the diameter a. Without
   // stress control (fixed cell) the stress criterion is not applied.
-  EquilibriumCriterion(const EquilibriumSpec& tolerances, double f1, double pressure, double a,
-                       bool stress_controlled);
+  EquilibriumCriterion(const EquilibriumSpec& tolerances, double f1, double pressure, double a, bool stress_controlled);
 
   // `totals` of the last step (kinetic energies), `balance` at the same configuration, `area` of
   // the cell (the stress of the static forces is balance.virial / area).

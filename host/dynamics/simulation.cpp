@@ -90,8 +90,8 @@ const StepTotals& Simulation::step() {
 
 void Simulation::record_row() {
   rows_.push_back({time_, cell_.length[0], cell_.length[1], stress_[0][0], stress_[1][1],
-                   totals_.kinetic_translation + totals_.kinetic_rotation, totals_.max_force,
-                   totals_.max_torque, coordination()});
+                   totals_.kinetic_translation + totals_.kinetic_rotation, totals_.max_force, totals_.max_torque,
+                   coordination()});
 }
 
 std::vector<TimeSeriesRow> Simulation::take_timeseries() {
@@ -105,8 +105,7 @@ double Simulation::solid_fraction() const { return grain_area_ / (cell_.length[0
 double Simulation::coordination() const { return 2.0 * totals_.interacting / std::max(1, size()); }
 
 RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
-                              const std::function<void(const Progress&)>& on_progress,
-                              double progress_seconds) {
+                              const std::function<void(const Progress&)>& on_progress, double progress_seconds) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   auto last_report = start;
@@ -131,8 +130,8 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_
         // At most: the budget's steps left, at the pace of those done.
         const double remaining = remaining_seconds(wall, double(k + 1), double(max_steps - k - 1));
         const EquilibriumCheck c = check(criterion);
-        on_progress({time_, 0.5 * (stress_[0][0] + stress_[1][1]), solid_fraction(),
-                     c.kinetic_per_grain, c.max_force, wall, remaining});
+        on_progress({time_, 0.5 * (stress_[0][0] + stress_[1][1]), solid_fraction(), c.kinetic_per_grain, c.max_force,
+                     wall, remaining});
       }
     }
   }

@@ -8,10 +8,10 @@
 #include "host/dynamics/cell_control.hpp"
 #include "host/dynamics/damping_gate.hpp"
 #include "host/dynamics/equilibrium.hpp"
-#include "kernels/dem_core.hpp"
 #include "host/scene/scene.hpp"
 #include "host/state/state_record.hpp"
 #include "host/state/system_state.hpp"
+#include "kernels/dem_core.hpp"
 
 namespace cohdem {
 
@@ -48,8 +48,7 @@ class Simulation {
   // Runs until the equilibrium criterion holds (checked every `check_every` steps of the global
   // step count) or `max_time` of simulated time is spent.
   RelaxResult relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
-                    const std::function<void(const Progress&)>& on_progress = nullptr,
-                    double progress_seconds = 5.0);
+                    const std::function<void(const Progress&)>& on_progress = nullptr, double progress_seconds = 5.0);
 
   // The criterion at the current configuration (static forces, kinetic energy of the last step).
   EquilibriumCheck check(const EquilibriumCriterion& criterion) const;

@@ -88,7 +88,8 @@ Factorization CholmodSolver::factorize(const Eigen::SparseMatrix<double>& upper)
 }
 
 Eigen::MatrixXd CholmodSolver::solve(const Eigen::MatrixXd& rhs) {
-  if (!factor_ || factor_->minor < factor_->n) throw std::logic_error("solve without a positive definite factorization");
+  if (!factor_ || factor_->minor < factor_->n)
+    throw std::logic_error("solve without a positive definite factorization");
   cholmod_dense b{};
   b.nrow = rhs.rows();
   b.ncol = rhs.cols();

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "host/state/state_summary.hpp"
 #include "host/state/rattlers.hpp"
+#include "host/state/state_summary.hpp"
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
@@ -59,9 +59,9 @@ ElasticNetwork elastic_network(const SystemState& state, const ContactParams& pa
     all.push_back(b);
   }
 
-  const std::vector<bool> rattler =
-      params.f0 > 0.0 ? std::vector<bool>(net.disk_count, false)
-                      : find_rattlers(c.i, c.j, c.normal_force, net.disk_count, zero_force);
+  const std::vector<bool> rattler = params.f0 > 0.0
+                                        ? std::vector<bool>(net.disk_count, false)
+                                        : find_rattlers(c.i, c.j, c.normal_force, net.disk_count, zero_force);
   net.active.assign(net.disk_count, -1);
   for (int k = 0; k < net.disk_count; ++k)
     if (!rattler[k]) net.active[k] = net.active_count++;

@@ -10,17 +10,17 @@
 namespace cohdem {
 
 struct Bond {
-  int i = 0, j = 0;            // disks, i < j
-  int pair = 0;                // index in the state's contact list
-  bool contact = true;         // h < 0; otherwise a distant attractive pair
-  double nx = 1, ny = 0;       // unit normal from i to j
-  double distance = 1;         // |r_ij|
-  double rx = 1, ry = 0;       // r_j - r_i, nearest image
+  int i = 0, j = 0;       // disks, i < j
+  int pair = 0;           // index in the state's contact list
+  bool contact = true;    // h < 0; otherwise a distant attractive pair
+  double nx = 1, ny = 0;  // unit normal from i to j
+  double distance = 1;    // |r_ij|
+  double rx = 1, ry = 0;  // r_j - r_i, nearest image
   double radius_i = 0.5, radius_j = 0.5;
-  double k_n = 0, k_t = 0, k_r = 0;  // contact: K_N, K_T, K_R (K_R only with rolling resistance);
-                                     // distant: -F0/D0, 0, 0
+  double k_n = 0, k_t = 0, k_r = 0;    // contact: K_N, K_T, K_R (K_R only with rolling resistance);
+                                       // distant: -F0/D0, 0, 0
   double f_n = 0, f_t = 0, gamma = 0;  // static forces (F_N total, compression positive)
-  double f_ne = 0;             // elastic part of F_N, the bound of the Coulomb and rolling limits
+  double f_ne = 0;                     // elastic part of F_N, the bound of the Coulomb and rolling limits
 };
 
 struct ElasticNetwork {
@@ -29,11 +29,11 @@ struct ElasticNetwork {
   // states only: disks left with fewer than two force-carrying bonds, removed iteratively).
   std::vector<int> active;
   int active_count = 0;
-  std::vector<Bond> bonds;      // bonds between active disks
+  std::vector<Bond> bonds;        // bonds between active disks
   std::vector<int> at_threshold;  // bonds at their sliding or rolling threshold
   double area = 1;
-  double phi = 0;               // solid fraction of all disks
-  double z = 0;                 // 2 N_c / N over all disks and interacting pairs
+  double phi = 0;                    // solid fraction of all disks
+  double z = 0;                      // 2 N_c / N over all disks and interacting pairs
   double k_n = 0, k_t = 0, k_r = 0;  // the material's stiffnesses (K_R = 0 without rolling)
   bool rolling = false;
   int rattlers() const { return disk_count - active_count; }

@@ -94,8 +94,8 @@ ModuliResult compute_moduli(const ElasticNetwork& net, const ModuliOptions& opti
   const Eigen::VectorXd pressure = u.col(2);
   for (const Bond& b : net.bonds) {
     const BondDeformation d = bond_deformation(net, b, pressure);
-    double e = 0.5 * (b.k_n * d.normal * d.normal + b.k_t * d.tangential * d.tangential +
-                      b.k_r * d.rolling * d.rolling);
+    double e =
+        0.5 * (b.k_n * d.normal * d.normal + b.k_t * d.tangential * d.tangential + b.k_r * d.rolling * d.rolling);
     if (options.geometric) {
       const double transverse = d.tangential + b.radius_i * pressure(dof_of(net.active[b.i], 2)) +
                                 b.radius_j * pressure(dof_of(net.active[b.j], 2));

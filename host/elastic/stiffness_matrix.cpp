@@ -26,8 +26,8 @@ BondRows rows_of(const Bond& b) {
 
 std::array<int, 8> local_dofs(const ElasticNetwork& net, const Bond& b) {
   const int ai = net.active[b.i], aj = net.active[b.j];
-  return {dof_of(ai, 0), dof_of(ai, 1), dof_of(ai, 2), dof_of(aj, 0), dof_of(aj, 1), dof_of(aj, 2),
-          strain_dof(net, 0), strain_dof(net, 1)};
+  return {dof_of(ai, 0), dof_of(ai, 1), dof_of(ai, 2),      dof_of(aj, 0),
+          dof_of(aj, 1), dof_of(aj, 2), strain_dof(net, 0), strain_dof(net, 1)};
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ using namespace run_file_detail;
 void write_h5(const std::string& path, const std::vector<CampaignRow>& rows) {
   init_hdf5();
   const Io io{path};
-  Handle file = io.check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose,
-                         "creating the file");
+  Handle file =
+      io.check(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "creating the file");
   write_attr(io, file, "format", std::string("cohdem-campaign"));
   std::vector<std::string> types;
   for (const CampaignRow& r : rows)

@@ -10,10 +10,10 @@ namespace cohdem {
 
 struct CampaignRow {
   std::string type, branch;
-  int state = 0;             // index in the sample's plan
-  double pressure = 0;       // reduced (P* or P/K_N)
-  int samples = 0;           // samples that reached this state
-  int equilibrated = 0;      // of which equilibrated
+  int state = 0;                                            // index in the sample's plan
+  double pressure = 0;                                      // reduced (P* or P/K_N)
+  int samples = 0;                                          // samples that reached this state
+  int equilibrated = 0;                                     // of which equilibrated
   double phi_mean = 0, phi_std = 0, z_mean = 0, z_std = 0;  // std: sample (n - 1), 0 for one sample
 };
 

@@ -7,14 +7,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <functional>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
 
-#include "host/state/finite_watchdog.hpp"
 #include "host/io/run_file_hdf5.hpp"
+#include "host/state/finite_watchdog.hpp"
 
 namespace cohdem {
 
@@ -24,12 +24,15 @@ using namespace run_file_detail;
 namespace {
 
 using SeriesField = double TimeSeriesRow::*;
-constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {
-    {"time", &TimeSeriesRow::time},         {"L1", &TimeSeriesRow::L1},
-    {"L2", &TimeSeriesRow::L2},             {"sigma1", &TimeSeriesRow::sigma1},
-    {"sigma2", &TimeSeriesRow::sigma2},     {"kinetic", &TimeSeriesRow::kinetic},
-    {"max_force", &TimeSeriesRow::max_force}, {"max_moment", &TimeSeriesRow::max_moment},
-    {"z", &TimeSeriesRow::z}};
+constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {{"time", &TimeSeriesRow::time},
+                                                                 {"L1", &TimeSeriesRow::L1},
+                                                                 {"L2", &TimeSeriesRow::L2},
+                                                                 {"sigma1", &TimeSeriesRow::sigma1},
+                                                                 {"sigma2", &TimeSeriesRow::sigma2},
+                                                                 {"kinetic", &TimeSeriesRow::kinetic},
+                                                                 {"max_force", &TimeSeriesRow::max_force},
+                                                                 {"max_moment", &TimeSeriesRow::max_moment},
+                                                                 {"z", &TimeSeriesRow::z}};
 
 using MeasureField = double EquilibriumMeasures::*;
 constexpr std::pair<const char*, MeasureField> kMeasureFields[] = {
@@ -45,8 +48,8 @@ constexpr hsize_t kSeriesChunk = 1024;  // rows per chunk: 8 KiB, a few appends'
 
 void require_equal(std::size_t n, std::size_t m, const std::string& what) {
   if (n != m)
-    throw std::invalid_argument("RunFile::append: " + what + " arrays have unequal lengths (" +
-                                std::to_string(n) + " and " + std::to_string(m) + ")");
+    throw std::invalid_argument("RunFile::append: " + what + " arrays have unequal lengths (" + std::to_string(n) +
+                                " and " + std::to_string(m) + ")");
 }
 
 // Every column of the snapshot has the length of the first.
@@ -144,13 +147,12 @@ void append_rows(const Io& io, hid_t file, const std::vector<TimeSeriesRow>& row
   const hsize_t count = rows.size();
   std::vector<double> column(count);
   for (const auto& [field, member] : kSeriesFields) {
-    Handle d = io.check(H5Dopen2(series, field, H5P_DEFAULT), H5Dclose,
-                        std::string("opening dataset timeseries/") + field);
+    Handle d =
+        io.check(H5Dopen2(series, field, H5P_DEFAULT), H5Dclose, std::string("opening dataset timeseries/") + field);
     const hsize_t start = length_of(io, d, field), total = start + count;
     io.check(H5Dset_extent(d, &total), std::string("extending timeseries/") + field);
     Handle fspace = io.check(H5Dget_space(d), H5Sclose, "extending the time series");
-    io.check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, nullptr, &count, nullptr),
-             "selecting the new rows");
+    io.check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, nullptr, &count, nullptr), "selecting the new rows");
     Handle mspace = space(io, {count});
     for (hsize_t k = 0; k < count; ++k) column[k] = rows[k].*member;
     io.check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, column.data()),
@@ -177,8 +179,7 @@ std::string directory_of(const std::string& path) {
 void write_new_file(const Io& io, const std::string& scene_text) {
   Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
   io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
-  Handle file = io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose,
-                         "creating the file");
+  Handle file = io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "creating the file");
   const int version = RunFile::format_version;
   write_attr(io, file, "format", std::string(kFormat));
   write_attr(io, file, "format_version", &version);
@@ -190,8 +191,8 @@ void write_new_file(const Io& io, const std::string& scene_text) {
   Handle dcpl = io.check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "creating dataset properties");
   io.check(H5Pset_chunk(dcpl, 1, &kSeriesChunk), "creating dataset properties");
   for (const auto& field : kSeriesFields)
-    io.check(H5Dcreate2(series, field.first, H5T_IEEE_F64LE, s, H5P_DEFAULT, dcpl, H5P_DEFAULT),
-             H5Dclose, std::string("creating timeseries/") + field.first);
+    io.check(H5Dcreate2(series, field.first, H5T_IEEE_F64LE, s, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+             std::string("creating timeseries/") + field.first);
   series.close();
   io.check(file.close(), "closing");
 }
@@ -230,11 +231,11 @@ Handle open_run(const Io& io, unsigned flags) {
   const bool writing = flags != H5F_ACC_RDONLY;
   const int oldest = writing ? RunFile::format_version : RunFile::oldest_readable_version;
   if (version < oldest || version > RunFile::format_version)
-    fail(io.path, "unsupported format_version " + std::to_string(version) + " (this build " +
-                      (writing ? "extends files of format " + std::to_string(RunFile::format_version)
-                               : "reads formats " + std::to_string(oldest) + " to " +
-                                     std::to_string(RunFile::format_version)) +
-                      (version < oldest ? "; run the scene again into a new directory)" : ")"));
+    fail(io.path,
+         "unsupported format_version " + std::to_string(version) + " (this build " +
+             (writing ? "extends files of format " + std::to_string(RunFile::format_version)
+                      : "reads formats " + std::to_string(oldest) + " to " + std::to_string(RunFile::format_version)) +
+             (version < oldest ? "; run the scene again into a new directory)" : ")"));
   return file;
 }
 
@@ -249,8 +250,7 @@ Handle open_state(const Io& io, hid_t file, int index) {
   const int n = count_states(io, file);
   if (index < 0 || index >= n)
     throw std::out_of_range(io.path + ": state index " + std::to_string(index) + " out of range (" +
-                            (n == 0 ? std::string("the file holds no state")
-                                    : "valid: 0 to " + std::to_string(n - 1)) +
+                            (n == 0 ? std::string("the file holds no state") : "valid: 0 to " + std::to_string(n - 1)) +
                             ")");
   Handle states = open_group(io, file, "states");
   return open_group(io, states, state_name(index));
@@ -285,8 +285,7 @@ void rewrite_safely(const std::string& path, const std::string& what,
 void RunFile::create(const std::string& path, const std::string& scene_text) {
   init_hdf5();
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(path, ec)))
-    fail(path, "already exists (a run file is never overwritten)");
+  if (fs::exists(fs::symlink_status(path, ec))) fail(path, "already exists (a run file is never overwritten)");
   // Built aside and linked into place, so a crash never leaves a half-written file at `path`.
   const std::string tmp = path + ".tmp";
   try {
@@ -316,8 +315,8 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
   fsync_path(directory_of(path), true);
 }
 
-void RunFile::append(const std::string& path, const StateRecord& record,
-                     const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli) {
+void RunFile::append(const std::string& path, const StateRecord& record, const std::vector<TimeSeriesRow>& rows,
+                     const ModuliResult* moduli) {
   check_record(record);
   check_finite(record, rows);
   rewrite_safely(path, "append", [&](const Io& io, hid_t file) {

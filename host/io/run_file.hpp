@@ -33,8 +33,8 @@ class RunFile {
   // NumericalFailure (finite_watchdog.hpp; file untouched) when the state or a row holds a NaN
   // or an infinity: nothing non-finite is ever saved.
   // `moduli`, when given, is stored with the state in the same rewrite.
-  static void append(const std::string& path, const StateRecord& record,
-                     const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli = nullptr);
+  static void append(const std::string& path, const StateRecord& record, const std::vector<TimeSeriesRow>& rows,
+                     const ModuliResult* moduli = nullptr);
 
   static int state_count(const std::string& path);
   // Throws std::out_of_range, with the valid range in the message, on a bad index.

@@ -31,12 +31,13 @@ inline void init_hdf5() {
 // The most specific entry of HDF5's error stack (e.g. "truncated file: eof = ..."), for context.
 inline std::string hdf5_detail() {
   std::string detail;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD,
-           [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
-             if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
-             return 0;
-           },
-           &detail);
+  H5Ewalk2(
+      H5E_DEFAULT, H5E_WALK_UPWARD,
+      [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+        if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+        return 0;
+      },
+      &detail);
   return detail.empty() ? std::string() : " (" + detail + ")";
 }
 
@@ -73,28 +74,32 @@ struct Io {
   }
 };
 
-template <class T> struct Types;
-template <> struct Types<double> {
+template <class T>
+struct Types;
+template <>
+struct Types<double> {
   static hid_t file() { return H5T_IEEE_F64LE; }
   static hid_t mem() { return H5T_NATIVE_DOUBLE; }
 };
-template <> struct Types<int> {
+template <>
+struct Types<int> {
   static hid_t file() { return H5T_STD_I32LE; }
   static hid_t mem() { return H5T_NATIVE_INT; }
 };
-template <> struct Types<long long> {
+template <>
+struct Types<long long> {
   static hid_t file() { return H5T_STD_I64LE; }
   static hid_t mem() { return H5T_NATIVE_LLONG; }
 };
-template <> struct Types<unsigned char> {
+template <>
+struct Types<unsigned char> {
   static hid_t file() { return H5T_STD_U8LE; }
   static hid_t mem() { return H5T_NATIVE_UCHAR; }
 };
 
 inline Handle space(const Io& io, const std::vector<hsize_t>& dims) {
   if (dims.empty()) return io.check(H5Screate(H5S_SCALAR), H5Sclose, "creating a dataspace");
-  return io.check(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose,
-                  "creating a dataspace");
+  return io.check(H5Screate_simple(int(dims.size()), dims.data(), nullptr), H5Sclose, "creating a dataspace");
 }
 
 inline Handle string_type(const Io& io) {
@@ -110,18 +115,17 @@ inline Handle open_group(const Io& io, hid_t parent, const std::string& name) {
 }
 
 inline Handle create_group(const Io& io, hid_t parent, const std::string& name) {
-  return io.check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                  H5Gclose, "creating group " + name);
+  return io.check(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
+                  "creating group " + name);
 }
 
 // --- attributes -------------------------------------------------------------------------
 
 template <class T>
-void write_attr(const Io& io, hid_t obj, const char* name, const T* data,
-                const std::vector<hsize_t>& dims = {}) {
+void write_attr(const Io& io, hid_t obj, const char* name, const T* data, const std::vector<hsize_t>& dims = {}) {
   Handle s = space(io, dims);
-  Handle a = io.check(H5Acreate2(obj, name, Types<T>::file(), s, H5P_DEFAULT, H5P_DEFAULT),
-                      H5Aclose, std::string("creating attribute ") + name);
+  Handle a = io.check(H5Acreate2(obj, name, Types<T>::file(), s, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                      std::string("creating attribute ") + name);
   io.check(H5Awrite(a, Types<T>::mem(), data), std::string("writing attribute ") + name);
 }
 
@@ -135,11 +139,9 @@ inline void write_attr(const Io& io, hid_t obj, const char* name, const std::str
 
 inline Handle open_attr(const Io& io, hid_t obj, const char* name, hssize_t count) {
   if (H5Aexists(obj, name) <= 0) io.corrupt(std::string("missing attribute '") + name + "'");
-  Handle a = io.check(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose,
-                      std::string("opening attribute ") + name);
+  Handle a = io.check(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("opening attribute ") + name);
   Handle s = io.check(H5Aget_space(a), H5Sclose, std::string("reading attribute ") + name);
-  if (H5Sget_simple_extent_npoints(s) != count)
-    io.corrupt(std::string("attribute '") + name + "' has the wrong size");
+  if (H5Sget_simple_extent_npoints(s) != count) io.corrupt(std::string("attribute '") + name + "' has the wrong size");
   return a;
 }
 
@@ -180,9 +182,8 @@ inline std::string read_string_attr(const Io& io, hid_t obj, const char* name) {
 template <class T>
 void write_array(const Io& io, hid_t group, const char* name, const std::vector<T>& v) {
   Handle s = space(io, {hsize_t(v.size())});
-  Handle d = io.check(H5Dcreate2(group, name, Types<T>::file(), s, H5P_DEFAULT, H5P_DEFAULT,
-                                 H5P_DEFAULT),
-                      H5Dclose, std::string("creating dataset ") + name);
+  Handle d = io.check(H5Dcreate2(group, name, Types<T>::file(), s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+                      std::string("creating dataset ") + name);
   // Zero-length arrays are a valid empty dataset; HDF5 wants no buffer for them.
   if (!v.empty())
     io.check(H5Dwrite(d, Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),

@@ -13,30 +13,36 @@ namespace {
 constexpr const char* kGroup = "moduli";
 
 using Scalar = double ModuliResult::*;
-constexpr std::pair<const char*, Scalar> kScalars[] = {
-    {"C11", &ModuliResult::c11},         {"C22", &ModuliResult::c22},
-    {"C12", &ModuliResult::c12},         {"B", &ModuliResult::bulk},
-    {"G", &ModuliResult::shear},         {"B_voigt", &ModuliResult::bulk_voigt},
-    {"G_voigt", &ModuliResult::shear_voigt}, {"B_reuss", &ModuliResult::bulk_reuss},
-    {"Z2", &ModuliResult::z2},           {"energy_fraction_95", &ModuliResult::energy_fraction_95},
-    {"smallest_pivot_ratio", &ModuliResult::smallest_pivot_ratio},
-    {"assembly_seconds", &ModuliResult::assembly_seconds},
-    {"factorization_seconds", &ModuliResult::factorization_seconds},
-    {"solve_seconds", &ModuliResult::solve_seconds}};
+constexpr std::pair<const char*, Scalar> kScalars[] = {{"C11", &ModuliResult::c11},
+                                                       {"C22", &ModuliResult::c22},
+                                                       {"C12", &ModuliResult::c12},
+                                                       {"B", &ModuliResult::bulk},
+                                                       {"G", &ModuliResult::shear},
+                                                       {"B_voigt", &ModuliResult::bulk_voigt},
+                                                       {"G_voigt", &ModuliResult::shear_voigt},
+                                                       {"B_reuss", &ModuliResult::bulk_reuss},
+                                                       {"Z2", &ModuliResult::z2},
+                                                       {"energy_fraction_95", &ModuliResult::energy_fraction_95},
+                                                       {"smallest_pivot_ratio", &ModuliResult::smallest_pivot_ratio},
+                                                       {"assembly_seconds", &ModuliResult::assembly_seconds},
+                                                       {"factorization_seconds", &ModuliResult::factorization_seconds},
+                                                       {"solve_seconds", &ModuliResult::solve_seconds}};
 
 using Flag = bool ModuliResult::*;
 constexpr std::pair<const char*, Flag> kFlags[] = {
     {"stable", &ModuliResult::stable}, {"elastic", &ModuliResult::elastic}, {"geometric", &ModuliResult::geometric}};
 
 using Count = int ModuliResult::*;
-constexpr std::pair<const char*, Count> kCounts[] = {
-    {"failed_column", &ModuliResult::failed_column}, {"bonds", &ModuliResult::bonds},
-    {"rattlers", &ModuliResult::rattlers}, {"dofs", &ModuliResult::dofs}};
+constexpr std::pair<const char*, Count> kCounts[] = {{"failed_column", &ModuliResult::failed_column},
+                                                     {"bonds", &ModuliResult::bonds},
+                                                     {"rattlers", &ModuliResult::rattlers},
+                                                     {"dofs", &ModuliResult::dofs}};
 
 using Increments = std::vector<double> ModuliResult::*;
-constexpr std::pair<const char*, Increments> kIncrements[] = {
-    {"dF_N", &ModuliResult::dfn}, {"dF_T", &ModuliResult::dft},
-    {"dGamma", &ModuliResult::dgamma}, {"energy", &ModuliResult::energy}};
+constexpr std::pair<const char*, Increments> kIncrements[] = {{"dF_N", &ModuliResult::dfn},
+                                                              {"dF_T", &ModuliResult::dft},
+                                                              {"dGamma", &ModuliResult::dgamma},
+                                                              {"energy", &ModuliResult::energy}};
 
 }  // namespace
 

@@ -38,7 +38,8 @@ struct Layout {
 };
 
 Layout layout_of(const SystemState& st, const NetworkStyle& style, Picture& p) {
-  if (style.width_px <= 0) throw std::invalid_argument("render: image width " + std::to_string(style.width_px) + " is not positive");
+  if (style.width_px <= 0)
+    throw std::invalid_argument("render: image width " + std::to_string(style.width_px) + " is not positive");
   Layout lay{};
   lay.l[0] = st.cell.length[0];
   lay.l[1] = st.cell.length[1];
@@ -127,8 +128,8 @@ void add_cell_outline(const Layout& lay, Picture& p) {
 }
 
 // Legend: the title, then sample bands with their meaning, left to right.
-void add_legend(const std::string& title, const std::vector<std::pair<Segment, std::string>>& keys,
-                const Layout& lay, Picture& p) {
+void add_legend(const std::string& title, const std::vector<std::pair<Segment, std::string>>& keys, const Layout& lay,
+                Picture& p) {
   const double top = p.viewport[1] + p.viewport[3];
   const Color ink{0.1f, 0.1f, 0.1f, 1};
   p.labels.push_back({lay.margin, top + 1.4 * lay.text_px, lay.text_px, title, ink});
@@ -164,9 +165,8 @@ Picture force_network(const SystemState& st, const NetworkStyle& style) {
   // Zero forces first, then by increasing |F_N|: the strong chains on top.
   std::vector<int> order(c.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-    return std::abs(c.normal_force[a]) < std::abs(c.normal_force[b]);
-  });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return std::abs(c.normal_force[a]) < std::abs(c.normal_force[b]); });
   for (int q : order) {
     const double f = c.normal_force[q];
     const bool distant = (c.state[q] & kContact) == 0;
@@ -187,8 +187,8 @@ Picture force_network(const SystemState& st, const NetworkStyle& style) {
 Picture displacement_field(const SystemState& from, const SystemState& to, const NetworkStyle& style) {
   if (from.particles.size() != to.particles.size())
     throw std::invalid_argument("render: the two states have different numbers of disks (" +
-                                std::to_string(from.particles.size()) + " and " +
-                                std::to_string(to.particles.size()) + ")");
+                                std::to_string(from.particles.size()) + " and " + std::to_string(to.particles.size()) +
+                                ")");
   Picture p;
   const Layout lay = layout_of(from, style, p);
   add_disks(from, style, lay, p);
@@ -208,7 +208,8 @@ Picture displacement_field(const SystemState& from, const SystemState& to, const
   std::vector<double> dx(s0.size()), dy(s0.size());
   double longest = 0;
   for (int k = 0; k < s0.size(); ++k) {
-    const double wx = PeriodicCell::wrap_reduced(s1.sx[k] - s0.sx[k]), wy = PeriodicCell::wrap_reduced(s1.sy[k] - s0.sy[k]);
+    const double wx = PeriodicCell::wrap_reduced(s1.sx[k] - s0.sx[k]),
+                 wy = PeriodicCell::wrap_reduced(s1.sy[k] - s0.sy[k]);
     dx[k] = (s0.sx[k] + wx) * to.cell.length[0] - s0.sx[k] * from.cell.length[0];
     dy[k] = (s0.sy[k] + wy) * to.cell.length[1] - s0.sy[k] * from.cell.length[1];
     longest = std::max(longest, std::hypot(dx[k], dy[k]));
@@ -222,14 +223,16 @@ Picture displacement_field(const SystemState& from, const SystemState& to, const
   }
   add_cell_outline(lay, p);
   std::vector<std::pair<Segment, std::string>> keys;
-  keys.push_back({{0, 0, 0, 0, width, kArrow, true}, "displacement x " + number(magnification) + " (largest " + number(longest) + ")"});
+  keys.push_back({{0, 0, 0, 0, width, kArrow, true},
+                  "displacement x " + number(magnification) + " (largest " + number(longest) + ")"});
   keys.push_back({{0, 0, 0, 0, std::max(2.0, 0.3 * lay.mean_diameter_px), kOpened, false}, "contact opened"});
   add_legend(style.title, keys, lay, p);
   return p;
 }
 
 Picture force_increments(const SystemState& st, const ModuliResult& m, const NetworkStyle& style) {
-  if (!m.stable) throw std::invalid_argument("render: the state is unstable (" + m.failed_dof + "): no elastic response to draw");
+  if (!m.stable)
+    throw std::invalid_argument("render: the state is unstable (" + m.failed_dof + "): no elastic response to draw");
   Picture p;
   const Layout lay = layout_of(st, style, p);
   add_disks(st, style, lay, p);
@@ -248,8 +251,9 @@ Picture force_increments(const SystemState& st, const ModuliResult& m, const Net
   std::vector<std::pair<Segment, std::string>> keys;
   keys.push_back({{0, 0, 0, 0, widest, kCompressive, false}, "dF_N / dP = " + number(scale) + " (more compression)"});
   keys.push_back({{0, 0, 0, 0, widest / 2, kTensile, false}, "less compression"});
-  keys.push_back({{0, 0, 0, 0, 0, kTensile, false},
-                  std::to_string(shown.size()) + " of " + std::to_string(m.energy.size()) + " contacts carry 95% of the energy"});
+  keys.push_back(
+      {{0, 0, 0, 0, 0, kTensile, false},
+       std::to_string(shown.size()) + " of " + std::to_string(m.energy.size()) + " contacts carry 95% of the energy"});
   add_legend(style.title, keys, lay, p);
   return p;
 }

@@ -35,14 +35,12 @@ double write_state_picture(const std::string& run_file, const Scene& scene, int 
   const auto t0 = std::chrono::steady_clock::now();
   render::Picture picture;
   switch (request.kind) {
-    case PictureKind::network:
-      picture = pictures::force_network(r.state, style);
-      break;
+    case PictureKind::network: picture = pictures::force_network(r.state, style); break;
     case PictureKind::displacements: {
       const int n = RunFile::state_count(run_file);
       if (index + 1 >= n)
-        throw std::out_of_range(fmt::format("{}: state {} is the last one: no next state to show displacements to",
-                                            run_file, index));
+        throw std::out_of_range(
+            fmt::format("{}: state {} is the last one: no next state to show displacements to", run_file, index));
       picture = pictures::displacement_field(r.state, RunFile::read_state(run_file, index + 1).state, style);
       break;
     }

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "host/io/run_file.hpp"
-#include "host/scene/scene.hpp"
 #include "host/pictures/network_picture.hpp"
+#include "host/scene/scene.hpp"
 
 namespace cohdem {
 
@@ -14,7 +14,7 @@ enum class PictureKind { network, displacements, increments };
 struct PictureRequest {
   PictureKind kind = PictureKind::network;
   pictures::NetworkStyle style;  // zero_force and title are filled in when left at their defaults
-  int samples = 8;             // multisampling
+  int samples = 8;               // multisampling
 };
 
 // Renders state `index` of the run file (with the next state for displacements, the stored

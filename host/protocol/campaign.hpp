@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "host/protocol/sample_run.hpp"
 #include "host/io/campaign_summary.hpp"
+#include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
 
 namespace cohdem {

@@ -19,7 +19,7 @@ struct Stage {
   Kind kind = Kind::relax;
   double pressure = 0.0;  // imposed P (relax)
   Branch branch = Branch::preparation;
-  std::string label;      // e.g. "compression P*=0.01334": branch_name(branch), then the pressure
+  std::string label;  // e.g. "compression P*=0.01334": branch_name(branch), then the pressure
 };
 
 // Every stage of a sample of this type under the scene's program, in order. The program's

@@ -46,8 +46,8 @@ SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint
       if (++attempts > max_attempts) {
         // The scene asks for what the preparation cannot do: a bad input, like any refused key.
         std::ostringstream msg;
-        msg << "sample.phi = " << phi << " cannot be reached: random sequential insertion stalled after placing "
-            << k << " of " << n << " disks; allowed: a lower sample.phi for these grains";
+        msg << "sample.phi = " << phi << " cannot be reached: random sequential insertion stalled after placing " << k
+            << " of " << n << " disks; allowed: a lower sample.phi for these grains";
         throw SceneError(msg.str());
       }
       const double sx = rng.next(), sy = rng.next();
@@ -59,7 +59,10 @@ SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint
             const double dx = side * PeriodicCell::wrap_reduced(p.sx[q] - sx);
             const double dy = side * PeriodicCell::wrap_reduced(p.sy[q] - sy);
             const double lim = 0.5 * (p.diameter[q] + p.diameter[k]);
-            if (dx * dx + dy * dy < lim * lim) { free = false; break; }
+            if (dx * dx + dy * dy < lim * lim) {
+              free = false;
+              break;
+            }
           }
         }
       }

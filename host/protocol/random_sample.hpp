@@ -3,8 +3,8 @@
 #include <cstdint>
 
 #include "host/scene/scene.hpp"
-#include "kernels/periodic_cell.hpp"
 #include "host/state/system_state.hpp"
+#include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
 

@@ -8,10 +8,10 @@
 #include <stdexcept>
 
 #include "host/dynamics/remaining_time.hpp"
-#include "host/state/finite_watchdog.hpp"
-#include "host/protocol/preparation.hpp"
-#include "host/io/run_file.hpp"
 #include "host/dynamics/simulation.hpp"
+#include "host/io/run_file.hpp"
+#include "host/protocol/preparation.hpp"
+#include "host/state/finite_watchdog.hpp"
 #include "host/state/state_summary.hpp"
 #include "kernels/neighbor_list.hpp"
 
@@ -100,8 +100,8 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
   const EquilibriumCheck& c = res.last_check;
   r.equilibrated = res.equilibrated;
   r.criteria = {c.force, c.moment, c.stress, c.kinetic};
-  r.measures = {c.max_force, c.max_moment, c.stress_error, c.kinetic_per_grain, c.max_dashpot_force,
-                c.max_dashpot_moment};
+  r.measures = {c.max_force,         c.max_moment,        c.stress_error,
+                c.kinetic_per_grain, c.max_dashpot_force, c.max_dashpot_moment};
   r.stage_time = res.simulated_time;
   r.wall_seconds = res.wall_seconds;
   rows = sim.take_timeseries();
@@ -111,8 +111,7 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
 }  // namespace
 
 std::string sample_file(const Scene& scene, const SampleId& id) {
-  return (std::filesystem::path(scene.output.directory) /
-          fmt::format("{}_s{}.h5", sample_type_name(id.type), id.seed))
+  return (std::filesystem::path(scene.output.directory) / fmt::format("{}_s{}.h5", sample_type_name(id.type), id.seed))
       .string();
 }
 
@@ -137,14 +136,16 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
     if (out.states > 0) {
       StateRecord last = RunFile::read_state(path, out.states - 1);
       if (last.stage < 0 || last.stage >= int(plan.size()) || last.stage != out.states - 1)
-        throw std::runtime_error(fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
-                                             "does not have at that place",
-                                             path, out.states - 1, last.stage, plan.size()));
+        throw std::runtime_error(
+            fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
+                        "does not have at that place",
+                        path, out.states - 1, last.stage, plan.size()));
       if (!last.equilibrated && plan[last.stage].kind != Stage::Kind::fluid && scene.program.stop_on_failure) {
         out.failed = true;
-        out.message = fmt::format("stopped at state {} ({}), which missed its goal; raise the budget in a new "
-                                  "scene or set program.on_failure = \"continue\"",
-                                  last.stage, last.label);
+        out.message = fmt::format(
+            "stopped at state {} ({}), which missed its goal; raise the budget in a new "
+            "scene or set program.on_failure = \"continue\"",
+            last.stage, last.label);
         return out;
       }
       next = last.stage + 1;
@@ -167,9 +168,9 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       switch (stage.kind) {
         case Stage::Kind::fluid: {
           const auto t0 = Clock::now();
-          rec = make_record(scene, stage, k,
-                            hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed,
-                                            scene.sample.mc_sweeps));
+          rec = make_record(
+              scene, stage, k,
+              hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed, scene.sample.mc_sweeps));
           rec.equilibrated = true;
           rec.wall_seconds = seconds_since(t0);
           break;
@@ -183,14 +184,17 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       }
     } catch (const NumericalFailure& e) {
       // Nothing of this stage is written: the states saved before it stay as they are.
-      throw NumericalFailure(fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
-                                         "keeps its {} earlier state(s)", path, k, stage.label, e.what(), k));
+      throw NumericalFailure(
+          fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
+                      "keeps its {} earlier state(s)",
+                      path, k, stage.label, e.what(), k));
     } catch (const CellTooSmall& e) {
       // The scene check of N assumes no disk packing beyond 0.9069; large overlaps (P near K_N)
       // pack denser, and the cell of a small sample then shrinks below the neighbor cutoff.
-      throw SceneError(fmt::format("{}: state {} ({}): sample.N = {} is too small for this run: {}; allowed: a "
-                                   "larger sample.N; nothing of this state was saved",
-                                   path, k, stage.label, scene.sample.n, e.what()));
+      throw SceneError(
+          fmt::format("{}: state {} ({}): sample.N = {} is too small for this run: {}; allowed: a "
+                      "larger sample.N; nothing of this state was saved",
+                      path, k, stage.label, scene.sample.n, e.what()));
     }
     (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
     const SavedState saved{scene, path, k, stage, rec};

@@ -26,10 +26,10 @@ std::string sample_file(const Scene& scene, const SampleId& id);
 struct StageProgress {
   int stage = 0, stages = 0;
   const Stage* info = nullptr;
-  double time = 0;         // simulated time in the stage, units of T0
-  double pressure = 0;     // measured mean stress (relax), absolute
+  double time = 0;      // simulated time in the stage, units of T0
+  double pressure = 0;  // measured mean stress (relax), absolute
   double phi = 0, kinetic_per_grain = 0, max_force = 0;
-  int clusters = -1;       // aggregation only
+  int clusters = -1;            // aggregation only
   double elapsed = 0, eta = 0;  // wall seconds in the stage, and at most left (budget)
 };
 

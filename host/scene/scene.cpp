@@ -4,13 +4,13 @@
 
 #include <fmt/format.h>
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
-#include <toml++/toml.h>
 #include <utility>
 
 namespace cohdem {
@@ -19,8 +19,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kHexagonalPacking = 0.9069;  // pi / (2 sqrt 3): no disk packing is denser
 
-// Unset stiffnesses (negative) resolve to the model's defaults (docs/MODEL.md section 3); shared by parse and the derived
-// quantities so a hand-built MaterialSpec behaves like a parsed one.
+// Unset stiffnesses (negative) resolve to the model's defaults (docs/MODEL.md section 3); shared by parse and the
+// derived quantities so a hand-built MaterialSpec behaves like a parsed one.
 double tangential_stiffness(const MaterialSpec& m) { return m.k_t < 0 ? m.k_n : m.k_t; }
 double rolling_stiffness(const MaterialSpec& m, const GrainsSpec& g) {
   return m.k_r < 0 ? 1e-4 * m.k_n * g.d_max * g.d_max : m.k_r;
@@ -55,9 +55,7 @@ class TableReader {
     for (auto&& [key, node] : *table_) {
       bool known = false;
       for (const char* k : allowed) known = known || key.str() == k;
-      if (!known)
-        fail(fmt::format("unknown key '{}.{}' (allowed in [{}]: {})", name_, key.str(), name_,
-                         list));
+      if (!known) fail(fmt::format("unknown key '{}.{}' (allowed in [{}]: {})", name_, key.str(), name_, list));
     }
   }
 
@@ -104,9 +102,12 @@ class TableReader {
     const toml::array* a = n->as_array();
     if (!a) fail(fmt::format("{} must be an array of numbers, got {}", full(key), type_name(*n)));
     for (const toml::node& e : *a) {
-      if (const auto* i = e.as_integer()) out.push_back(double(i->get()));
-      else if (const auto* f = e.as_floating_point(); f && std::isfinite(f->get())) out.push_back(f->get());
-      else fail(fmt::format("{} must be an array of finite numbers, got an element that is {}", full(key), type_name(e)));
+      if (const auto* i = e.as_integer())
+        out.push_back(double(i->get()));
+      else if (const auto* f = e.as_floating_point(); f && std::isfinite(f->get()))
+        out.push_back(f->get());
+      else
+        fail(fmt::format("{} must be an array of finite numbers, got an element that is {}", full(key), type_name(e)));
     }
     return true;
   }
@@ -148,11 +149,9 @@ class TableReader {
 
   // "<key> = <value> is out of range: allowed <range>[: <why>]" unless ok.
   template <class T>
-  void require(bool ok, const char* key, T value, const std::string& range,
-               const std::string& why = "") const {
+  void require(bool ok, const char* key, T value, const std::string& range, const std::string& why = "") const {
     if (ok) return;
-    fail(fmt::format("{} = {} is out of range: allowed {}{}", full(key), value, range,
-                     why.empty() ? "" : ": " + why));
+    fail(fmt::format("{} = {} is out of range: allowed {}{}", full(key), value, range, why.empty() ? "" : ": " + why));
   }
 
   // Reads and range-checks an int-sized integer in [lo, INT_MAX].
@@ -179,8 +178,7 @@ class TableReader {
 };
 
 // One choice among fixed words, e.g. on_failure = "stop" | "continue".
-void choose(const TableReader& r, const char* key, std::string& out,
-            std::initializer_list<const char*> words) {
+void choose(const TableReader& r, const char* key, std::string& out, std::initializer_list<const char*> words) {
   if (!r.string(key, out)) return;
   std::string list;
   for (const char* w : words) {
@@ -194,8 +192,7 @@ const toml::table* sub_table(const toml::table& root, const std::string& source,
   const toml::node* n = root.get(name);
   if (!n) return nullptr;
   if (!n->is_table())
-    throw SceneError(fmt::format("scene {}: '{}' must be a table [{}], got {}", source, name, name,
-                                 type_name(*n)));
+    throw SceneError(fmt::format("scene {}: '{}' must be a table [{}], got {}", source, name, name, type_name(*n)));
   return n->as_table();
 }
 
@@ -222,8 +219,7 @@ void read_grains(const TableReader& r, GrainsSpec& g) {
   r.positive("d_max", g.d_max);
   r.positive("mass_max", g.mass_max);
   r.number("d_min", g.d_min);
-  r.require(g.d_min > 0 && g.d_min <= g.d_max, "d_min", g.d_min,
-            fmt::format("(0, d_max = {}]", g.d_max));
+  r.require(g.d_min > 0 && g.d_min <= g.d_max, "d_min", g.d_min, fmt::format("(0, d_max = {}]", g.d_max));
 }
 
 void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
@@ -231,10 +227,14 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
   if (r.strings("type", types)) {
     s.types.clear();
     for (const std::string& t : types) {
-      if (t == "type1") s.types.push_back(SampleType::type1);
-      else if (t == "type2") s.types.push_back(SampleType::type2);
-      else if (t == "cohesionless") s.types.push_back(SampleType::cohesionless);
-      else r.fail(fmt::format("sample.type = \"{}\" is not allowed: allowed \"type1\" | \"type2\" | \"cohesionless\"", t));
+      if (t == "type1")
+        s.types.push_back(SampleType::type1);
+      else if (t == "type2")
+        s.types.push_back(SampleType::type2);
+      else if (t == "cohesionless")
+        s.types.push_back(SampleType::cohesionless);
+      else
+        r.fail(fmt::format("sample.type = \"{}\" is not allowed: allowed \"type1\" | \"type2\" | \"cohesionless\"", t));
     }
   } else if (m.f0 == 0) {
     s.types = {SampleType::cohesionless};
@@ -243,8 +243,10 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
     if (t == SampleType::cohesionless && m.f0 > 0)
       r.fail("sample.type = \"cohesionless\" needs material.F0 = 0 (it is a cohesionless preparation)");
     if (t != SampleType::cohesionless && m.f0 == 0)
-      r.fail(fmt::format("sample.type = \"{}\" needs adhesion, material.F0 > 0; a cohesionless scene uses "
-                         "sample.type = \"cohesionless\"", sample_type_name(t)));
+      r.fail(
+          fmt::format("sample.type = \"{}\" needs adhesion, material.F0 > 0; a cohesionless scene uses "
+                      "sample.type = \"cohesionless\"",
+                      sample_type_name(t)));
   }
   long long n = s.n;
   if (r.integer("N", n)) r.require(n >= 2 && n <= 100000000, "N", n, "[2, 100000000]");
@@ -267,22 +269,22 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
 
 // Exactly one pressure unit: P_star, P_over_KN or P; every pressure of the program is converted
 // to the absolute P here.
-void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g,
-                  ProgramSpec& p) {
+void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g, ProgramSpec& p) {
   choose(r, "type", p.type, {"compress"});
   std::string given;
   for (const char* k : {"P_star", "P_over_KN", "P"})
     if (r.has(k)) given += (given.empty() ? "" : " and ") + r.full(k);
-  const char* choice = "exactly one of program.P_star (= a P / F0), program.P_over_KN (= P / K_N)"
-                       " or program.P (absolute), each in [0, inf)";
+  const char* choice =
+      "exactly one of program.P_star (= a P / F0), program.P_over_KN (= P / K_N)"
+      " or program.P (absolute), each in [0, inf)";
   if (given.empty()) r.fail(fmt::format("no pressure given: give {}", choice));
-  if (given.find(" and ") != std::string::npos)
-    r.fail(fmt::format("{} are given: give {}", given, choice));
+  if (given.find(" and ") != std::string::npos) r.fail(fmt::format("{} are given: give {}", given, choice));
   const char* unit = r.has("P_star") ? "P_star" : r.has("P_over_KN") ? "P_over_KN" : "P";
   const std::string unit_s = unit;
   if (unit_s == "P_star" && m.f0 == 0)
-    r.fail("program.P_star needs adhesion, allowed only when material.F0 > 0 (P* = a P / F0);"
-           " a cohesionless scene gives program.P_over_KN or program.P");
+    r.fail(
+        "program.P_star needs adhesion, allowed only when material.F0 > 0 (P* = a P / F0);"
+        " a cohesionless scene gives program.P_over_KN or program.P");
   const double scale = unit_s == "P_star" ? m.f0 / g.d_max : unit_s == "P_over_KN" ? m.k_n : 1.0;
   for (const char* other : {"P_star_max", "P_over_KN_max", "P_max"}) {
     if (r.has(other) && std::string(other) != unit_s + "_max")
@@ -312,7 +314,8 @@ void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec&
       p.cycles.push_back(c * scale);
     }
   }
-  if (v == 0 && top > 0) r.fail(fmt::format("program.{} = 0 cannot start a stepwise compression: give a start > 0", unit));
+  if (v == 0 && top > 0)
+    r.fail(fmt::format("program.{} = 0 cannot start a stepwise compression: give a start > 0", unit));
   r.positive("max_time", p.max_time);
   std::string on_failure = p.stop_on_failure ? "stop" : "continue";
   choose(r, "on_failure", on_failure, {"stop", "continue"});
@@ -321,8 +324,7 @@ void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec&
   r.boolean("moduli_geometric", p.moduli_geometric);
 }
 
-void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g,
-                   NumericsSpec& n) {
+void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g, NumericsSpec& n) {
   // Checked even when not given: the default 0.05 is unstable for a very stiff K_T or K_R.
   const bool given = r.number("dt_fraction", n.dt_fraction);
   const double limit = stable_dt_fraction(m, g);
@@ -331,7 +333,8 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
   r.require(n.dt_fraction > 0 && n.dt_fraction <= limit, "dt_fraction", n.dt_fraction,
             fmt::format("(0, {:.4g}]", std::floor(limit / digit) * digit),
             fmt::format("{}the stability estimate of the explicit scheme for this material and "
-                        "these grains (docs/SCENES.md)", given ? "" : "default value; "));
+                        "these grains (docs/SCENES.md)",
+                        given ? "" : "default value; "));
   r.positive("skin", n.skin);
   r.positive("inertia_number", n.inertia_number);
   r.positive("cell_mass", n.cell_mass);
@@ -352,7 +355,8 @@ void check_cell_holds_cutoff(const TableReader& r, const Scene& s) {
   const double fewest = std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
   r.require(s.sample.n >= fewest, "N", s.sample.n, fmt::format("[{}, 100000000] for these grains, D0 and skin", fewest),
             fmt::format("the periodic cell must stay at least twice the neighbor cutoff d_max + D0 + skin = {:.4g} "
-                        "wide even at the densest packing (Phi = {})", cutoff, kHexagonalPacking));
+                        "wide even at the densest packing (Phi = {})",
+                        cutoff, kHexagonalPacking));
 }
 
 void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
@@ -387,19 +391,19 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     root = toml::parse(toml_text, source_name);
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
-    throw SceneError(fmt::format("scene {}: TOML syntax error at line {}, column {}: {}",
-                                 source_name, at.line, at.column, e.description()));
+    throw SceneError(fmt::format("scene {}: TOML syntax error at line {}, column {}: {}", source_name, at.line,
+                                 at.column, e.description()));
   }
-  static constexpr const char* kTables[] = {"material", "grains", "sample", "program",
+  static constexpr const char* kTables[] = {"material", "grains",      "sample", "program",
                                             "numerics", "equilibrium", "output", "analysis"};
   for (auto&& [key, node] : root) {
     bool known = false;
     for (const char* t : kTables) known = known || key.str() == t;
     if (!known)
-      throw SceneError(fmt::format(
-          "scene {}: unknown {} '{}' (allowed tables: [material] [grains] [sample] [program] "
-          "[numerics] [equilibrium] [output] [analysis])",
-          source_name, node.is_table() ? "table" : "key", key.str()));
+      throw SceneError(
+          fmt::format("scene {}: unknown {} '{}' (allowed tables: [material] [grains] [sample] [program] "
+                      "[numerics] [equilibrium] [output] [analysis])",
+                      source_name, node.is_table() ? "table" : "key", key.str()));
   }
 
   Scene s;
@@ -410,29 +414,29 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     return TableReader(src, name, sub_table(root, src, name), keys);
   };
   // Fixed order whatever the file's: later tables depend on the material and grains.
-  read_material(reader("material", {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "tangential_damping", "rolling_damping", "F0", "D0"}),
+  read_material(reader("material",
+                       {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "tangential_damping", "rolling_damping", "F0", "D0"}),
                 s.material);
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
   s.material.k_r = rolling_stiffness(s.material, s.grains);
-  const TableReader sample = reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
-                                                "aggregation_time"});
+  const TableReader sample =
+      reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar", "aggregation_time"});
   read_sample(sample, s.material, s.sample);
-  const TableReader program = reader(
-      "program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
-                  "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure",
-                  "moduli", "moduli_geometric"});
+  const TableReader program =
+      reader("program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
+                         "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure", "moduli",
+                         "moduli_geometric"});
   read_program(program, s.material, s.grains, s.program);
   if (s.material.f0 == 0 && s.program.pressure == 0)
-    program.fail("a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
-                 "time scale T0 = sqrt(m / P)");
-  read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass",
-                                    "cell_damping", "check_every", "local_damping",
-                                    "local_damping_settle_time"}),
+    program.fail(
+        "a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
+        "time scale T0 = sqrt(m / P)");
+  read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_damping", "check_every",
+                                    "local_damping", "local_damping_settle_time"}),
                 s.material, s.grains, s.numerics);
   check_cell_holds_cutoff(sample, s);
-  read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}),
-                   s.equilibrium);
+  read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}), s.equilibrium);
   read_output(reader("output", {"directory", "timeseries_every", "progress_seconds", "render", "render_width"}),
               s.output);
   read_analysis(reader("analysis", {"at_end", "mesh_per_a", "supersampling", "histogram_bins"}), s.analysis);
@@ -473,8 +477,8 @@ double Scene::time_step() const { return numerics.dt_fraction * std::sqrt(m_min(
 double Scene::inertial_time() const {
   if (material.f0 > 0) return std::sqrt(grains.d_max * grains.mass_max / material.f0);
   if (program.pressure > 0) return std::sqrt(grains.mass_max / program.pressure);
-  throw SceneError(fmt::format(
-      "scene {}: a cohesionless scene (material.F0 = 0) needs a pressure P > 0 for T0", source));
+  throw SceneError(
+      fmt::format("scene {}: a cohesionless scene (material.F0 = 0) needs a pressure P > 0 for T0", source));
 }
 
 const char* sample_type_name(SampleType t) {
@@ -515,15 +519,13 @@ double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains
   const double m = grains.mass_max * ratio * ratio;
   const double inertia = m * grains.d_min * grains.d_min / 8.0;
   const double radius = grains.d_min / 2.0;
-  auto critical = [](double omega, double zeta) {
-    return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega;
-  };
+  auto critical = [](double omega, double zeta) { return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega; };
   double dt = critical(std::sqrt(2.0 * material.k_n / m), 2.0 * damping_ratio(material.e_n));
   const double inv_m_t = 2.0 / m + 2.0 * radius * radius / inertia;
   // alpha_t = 2 zeta_t sqrt(m_ij K_T) with m_ij = m / 2 acts on a mode of mass m / 6: its damping
   // ratio is sqrt(3) zeta_t.
-  dt = std::min(dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t),
-                             std::sqrt(3.0) * material.tangential_damping));
+  dt = std::min(
+      dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t), std::sqrt(3.0) * material.tangential_damping));
   const double k_r = rolling_stiffness(material, grains);
   if (material.mu_r > 0 && k_r > 0)
     dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), material.rolling_damping));

@@ -28,8 +28,8 @@ struct MaterialSpec {
   // the model's law (0, the default); it vanishes at rest, so it changes no equilibrium state.
   double rolling_damping = 0.0;
   double tangential_damping = 0.0;  // [material] tangential_damping in [0, 1]: the same for sliding
-  double f0 = 1.0;     // [material] F0 >= 0 (0: cohesionless)
-  double d0 = 1e-3;    // [material] D0 > 0 when F0 > 0
+  double f0 = 1.0;                  // [material] F0 >= 0 (0: cohesionless)
+  double d0 = 1e-3;                 // [material] D0 > 0 when F0 > 0
 };
 
 struct GrainsSpec {
@@ -45,29 +45,29 @@ const char* sample_type_name(SampleType t);  // "type1", "type2", "cohesionless"
 struct SampleSpec {
   // [sample] type: "type1" | "type2" | "cohesionless", or an array of them (a campaign).
   std::vector<SampleType> types = {SampleType::type1};
-  int n = 1400;                 // [sample] N >= 2
-  double phi = 0.36;            // [sample] phi: solid fraction Phi_I of the fluid, in (0, 0.5]
-  std::uint64_t seed = 1;       // [sample] seed: of the first sample
-  int samples = 1;              // [sample] samples >= 1: seeds seed, seed + 1, ...
-  int mc_sweeps = 200;          // [sample] mc_sweeps >= 0: hard-disk Monte Carlo sweeps of the fluid
-  double v0 = 9.5;              // [sample] V0_over_Vstar > 0: type 2 agitation, V0 / V*
+  int n = 1400;                   // [sample] N >= 2
+  double phi = 0.36;              // [sample] phi: solid fraction Phi_I of the fluid, in (0, 0.5]
+  std::uint64_t seed = 1;         // [sample] seed: of the first sample
+  int samples = 1;                // [sample] samples >= 1: seeds seed, seed + 1, ...
+  int mc_sweeps = 200;            // [sample] mc_sweeps >= 0: hard-disk Monte Carlo sweeps of the fluid
+  double v0 = 9.5;                // [sample] V0_over_Vstar > 0: type 2 agitation, V0 / V*
   double aggregation_time = 5e3;  // [sample] aggregation_time > 0: type 2 budget, units of T0
 };
 
 // Exactly one of [program] P_star (= a P / F0, needs F0 > 0), P_over_KN or P (absolute) for the
 // pressure of the prepared sample, and the same unit for the rest (P_star_max, cycles, ...).
 struct ProgramSpec {
-  std::string type = "compress";  // [program] type: "compress" (stepwise, MODEL.md section 6)
-  double pressure = 0.0;          // resolved absolute pressure P >= 0 of the prepared sample
-  double max_pressure = -1.0;     // [program] P_star_max (...): top of the compression, >= P; default P
-  int steps_per_decade = 8;       // [program] steps_per_decade >= 1: pressure factor 10^(1/n) per step
-  bool decompress = false;        // [program] decompress: back down to P after the top
+  std::string type = "compress";           // [program] type: "compress" (stepwise, MODEL.md section 6)
+  double pressure = 0.0;                   // resolved absolute pressure P >= 0 of the prepared sample
+  double max_pressure = -1.0;              // [program] P_star_max (...): top of the compression, >= P; default P
+  int steps_per_decade = 8;                // [program] steps_per_decade >= 1: pressure factor 10^(1/n) per step
+  bool decompress = false;                 // [program] decompress: back down to P after the top
   int decompression_steps_per_decade = 8;  // [program] decompression_steps_per_decade >= 1
-  std::vector<double> cycles;     // [program] cycles: unload at these pressures, reload past them
-  double max_time = 2e4;          // [program] max_time > 0: time budget per state, units of T0
-  bool stop_on_failure = true;    // [program] on_failure = "stop" | "continue"
-  bool moduli = false;            // [program] moduli: elastic moduli of every equilibrium state
-  bool moduli_geometric = false;  // [program] moduli_geometric: with the geometric terms
+  std::vector<double> cycles;              // [program] cycles: unload at these pressures, reload past them
+  double max_time = 2e4;                   // [program] max_time > 0: time budget per state, units of T0
+  bool stop_on_failure = true;             // [program] on_failure = "stop" | "continue"
+  bool moduli = false;                     // [program] moduli: elastic moduli of every equilibrium state
+  bool moduli_geometric = false;           // [program] moduli_geometric: with the geometric terms
 };
 
 struct NumericsSpec {
@@ -96,18 +96,18 @@ struct EquilibriumSpec {  // tolerance factors of MODEL.md section 5, all > 0
 struct OutputSpec {
   // [output] directory: one run file per sample (TYPE_sSEED.h5) and the campaign summary.
   std::string directory = "cohdem_out";
-  int timeseries_every = 1000;         // [output] timeseries_every: steps between rows >= 1
-  double progress_seconds = 5.0;       // [output] progress_seconds: between progress lines, >= 0
-  bool render = false;                 // [output] render: a force-network PNG of every saved state
-  int render_width = 1600;             // [output] render_width: its width in pixels, 16..16384
+  int timeseries_every = 1000;    // [output] timeseries_every: steps between rows >= 1
+  double progress_seconds = 5.0;  // [output] progress_seconds: between progress lines, >= 0
+  bool render = false;            // [output] render: a force-network PNG of every saved state
+  int render_width = 1600;        // [output] render_width: its width in pixels, 16..16384
 };
 
 // [analysis]: the measurements of MODEL.md section 7 (cohdem analyze, cohdem plot).
 struct AnalysisSpec {
-  bool at_end = false;       // [analysis] at_end: analyze and plot each sample when it completes
-  double mesh_per_a = 8;     // [analysis] mesh_per_a > 0: indicator mesh cells per diameter a
-  int supersampling = 4;     // [analysis] supersampling >= 1: s x s points per mesh cell
-  int histogram_bins = 40;   // [analysis] histogram_bins >= 1: force distributions
+  bool at_end = false;      // [analysis] at_end: analyze and plot each sample when it completes
+  double mesh_per_a = 8;    // [analysis] mesh_per_a > 0: indicator mesh cells per diameter a
+  int supersampling = 4;    // [analysis] supersampling >= 1: s x s points per mesh cell
+  int histogram_bins = 40;  // [analysis] histogram_bins >= 1: force distributions
 };
 
 struct Scene {
@@ -124,10 +124,10 @@ struct Scene {
 
   // Derived quantities.
   ContactParams contact_params() const;
-  double m_min() const;         // mass of the smallest disk, m (d_min / a)^2
-  double time_step() const;     // dt_fraction sqrt(m_min / K_N)
-  double inertial_time() const; // T0 = sqrt(a m / F0), or sqrt(m / P) without adhesion
-  double force_scale() const;   // F1 = max(F0, P a) at the program's pressure
+  double m_min() const;                // mass of the smallest disk, m (d_min / a)^2
+  double time_step() const;            // dt_fraction sqrt(m_min / K_N)
+  double inertial_time() const;        // T0 = sqrt(a m / F0), or sqrt(m / P) without adhesion
+  double force_scale() const;          // F1 = max(F0, P a) at the program's pressure
   double force_scale(double p) const;  // F1 at pressure P
   // |F_N| at or below this counts as zero (z0, rattlers, elastic network): the force tolerance
   // of the equilibrium criterion, 1e-5 F1 by default.

@@ -60,48 +60,53 @@ std::string first_bad_disk(const Particles& particles) {
 
 void check_finite_step(long long step, const StepTotals& t, const CellState& cell, const double (&stress)[2][2],
                        const Particles& particles) {
-  const std::pair<const char*, double> read[] = {
-      {"kinetic energy (translation)", t.kinetic_translation},
-      {"kinetic energy (rotation)", t.kinetic_rotation},
-      {"largest force", t.max_force},
-      {"largest torque", t.max_torque},
-      {"virial xx", t.virial[0][0]},
-      {"virial xy", t.virial[0][1]},
-      {"virial yx", t.virial[1][0]},
-      {"virial yy", t.virial[1][1]},
-      {"momentum x", t.momentum[0]},
-      {"momentum y", t.momentum[1]},
-      {"cell length L1", cell.length[0]},
-      {"cell length L2", cell.length[1]},
-      {"cell rate dL1/dt", cell.rate[0]},
-      {"cell rate dL2/dt", cell.rate[1]},
-      {"stress sigma_11", stress[0][0]},
-      {"stress sigma_22", stress[1][1]}};
+  const std::pair<const char*, double> read[] = {{"kinetic energy (translation)", t.kinetic_translation},
+                                                 {"kinetic energy (rotation)", t.kinetic_rotation},
+                                                 {"largest force", t.max_force},
+                                                 {"largest torque", t.max_torque},
+                                                 {"virial xx", t.virial[0][0]},
+                                                 {"virial xy", t.virial[0][1]},
+                                                 {"virial yx", t.virial[1][0]},
+                                                 {"virial yy", t.virial[1][1]},
+                                                 {"momentum x", t.momentum[0]},
+                                                 {"momentum y", t.momentum[1]},
+                                                 {"cell length L1", cell.length[0]},
+                                                 {"cell length L2", cell.length[1]},
+                                                 {"cell rate dL1/dt", cell.rate[0]},
+                                                 {"cell rate dL2/dt", cell.rate[1]},
+                                                 {"stress sigma_11", stress[0][0]},
+                                                 {"stress sigma_22", stress[1][1]}};
   for (const auto& [name, value] : read) {
     if (std::isfinite(value)) continue;
-    throw NumericalFailure(fmt::format("numerical failure at step {}: {} = {} is not finite; {}", step, name,
-                                       value, first_bad_disk(particles)));
+    throw NumericalFailure(fmt::format("numerical failure at step {}: {} = {} is not finite; {}", step, name, value,
+                                       first_bad_disk(particles)));
   }
 }
 
 void check_finite_start(const SystemState& state) {
   const std::string bad = first_non_finite(state);
   if (!bad.empty())
-    throw NumericalFailure(fmt::format("numerical failure at step {}: the state to start from holds {}, which is "
-                                       "not finite", state.step, bad));
+    throw NumericalFailure(
+        fmt::format("numerical failure at step {}: the state to start from holds {}, which is "
+                    "not finite",
+                    state.step, bad));
 }
 
 std::string first_non_finite(const SystemState& s) {
-  for (const std::string& found : {first_non_finite_in(s.particles, "particles", true),
-                                   first_non_finite_in(s.particles, "particles", false),
-                                   first_non_finite_in(s.contacts, "contacts", false)})
+  for (const std::string& found :
+       {first_non_finite_in(s.particles, "particles", true), first_non_finite_in(s.particles, "particles", false),
+        first_non_finite_in(s.contacts, "contacts", false)})
     if (!found.empty()) return found;
-  const std::pair<const char*, double> scalars[] = {
-      {"cell_length[0]", s.cell.length[0]}, {"cell_length[1]", s.cell.length[1]},
-      {"cell_rate[0]", s.cell.rate[0]},     {"cell_rate[1]", s.cell.rate[1]},
-      {"stress[0][0]", s.stress[0][0]},     {"stress[0][1]", s.stress[0][1]},
-      {"stress[1][0]", s.stress[1][0]},     {"stress[1][1]", s.stress[1][1]},
-      {"time", s.time},                     {"pressure", s.pressure}};
+  const std::pair<const char*, double> scalars[] = {{"cell_length[0]", s.cell.length[0]},
+                                                    {"cell_length[1]", s.cell.length[1]},
+                                                    {"cell_rate[0]", s.cell.rate[0]},
+                                                    {"cell_rate[1]", s.cell.rate[1]},
+                                                    {"stress[0][0]", s.stress[0][0]},
+                                                    {"stress[0][1]", s.stress[0][1]},
+                                                    {"stress[1][0]", s.stress[1][0]},
+                                                    {"stress[1][1]", s.stress[1][1]},
+                                                    {"time", s.time},
+                                                    {"pressure", s.pressure}};
   for (const auto& [name, value] : scalars)
     if (!std::isfinite(value)) return fmt::format("{} = {}", name, value);
   return "";

@@ -20,8 +20,8 @@ class NumericalFailure : public std::runtime_error {
 };
 
 // Throws NumericalFailure when a total of step `step`, the cell or the stress is not finite.
-void check_finite_step(long long step, const StepTotals& totals, const CellState& cell,
-                       const double (&stress)[2][2], const Particles& particles);
+void check_finite_step(long long step, const StepTotals& totals, const CellState& cell, const double (&stress)[2][2],
+                       const Particles& particles);
 
 // Throws NumericalFailure when the state a simulation starts from holds a NaN or an infinity
 // (a damaged run file): caught on the host, before the kernels see it.

@@ -14,7 +14,7 @@ struct ModuliResult {
   // and the estimates are set.
   bool stable = false;
   int failed_column = -1;
-  std::string failed_dof;          // e.g. "disk 17 rotation" or "cell strain 1"
+  std::string failed_dof;  // e.g. "disk 17 rotation" or "cell strain 1"
   double smallest_pivot_ratio = 0;
   // Elasticity: no bond at its sliding or rolling threshold.
   bool elastic = true;
@@ -30,11 +30,11 @@ struct ModuliResult {
   // order of `pairs`), the increments of F_N, F_T and Gamma and the elastic energy.
   std::vector<int> pairs;
   std::vector<double> dfn, dft, dgamma, energy;
-  double energy_fraction_95 = 0;   // fraction of bonds carrying 95% of that energy
-  bool geometric = false;          // computed with the geometric terms
+  double energy_fraction_95 = 0;  // fraction of bonds carrying 95% of that energy
+  bool geometric = false;         // computed with the geometric terms
   // Costs.
   double assembly_seconds = 0, factorization_seconds = 0, solve_seconds = 0;
-  std::size_t factor_memory = 0;   // peak bytes allocated by CHOLMOD
+  std::size_t factor_memory = 0;  // peak bytes allocated by CHOLMOD
 };
 
 // The bonds, by decreasing energy, whose energies add up to `fraction` of the total: the

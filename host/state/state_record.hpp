@@ -10,8 +10,7 @@ namespace cohdem {
 
 // One sample of the run's time series (absolute units, as the engine computes them).
 struct TimeSeriesRow {
-  double time = 0, L1 = 0, L2 = 0, sigma1 = 0, sigma2 = 0, kinetic = 0, max_force = 0,
-         max_moment = 0, z = 0;
+  double time = 0, L1 = 0, L2 = 0, sigma1 = 0, sigma2 = 0, kinetic = 0, max_force = 0, max_moment = 0, z = 0;
 };
 
 // Which of the equilibrium criteria of MODEL.md section 5 held.
@@ -28,10 +27,10 @@ struct StateSummary {
 };
 
 // What the equilibrium criterion measured when the stage ended (relaxations only; NaN here, and
-// no attributes in the file, when not measured, as in files of format 2). Forces and moments are the largest over the disks, in
-// absolute units: the static net force and moment (criteria 1-2), the stress error of the static
-// forces (criterion 3), the kinetic energy per grain (criterion 4), and the net dashpot force and
-// moment, which the criteria leave out.
+// no attributes in the file, when not measured, as in files of format 2). Forces and moments are the largest over the
+// disks, in absolute units: the static net force and moment (criteria 1-2), the stress error of the static forces
+// (criterion 3), the kinetic energy per grain (criterion 4), and the net dashpot force and moment, which the criteria
+// leave out.
 struct EquilibriumMeasures {
   double max_force = NAN, max_moment = NAN, stress_error = NAN, kinetic_per_grain = NAN;
   double max_dashpot_force = NAN, max_dashpot_moment = NAN;
@@ -51,8 +50,8 @@ struct StateRecord {
   bool equilibrated = false;  // the stage reached its goal (for relaxations: all criteria held)
   EquilibriumFlags criteria;  // which held (relaxations only)
   EquilibriumMeasures measures;
-  double wall_seconds = 0;    // wall time spent in the stage
-  double stage_time = 0;      // simulated time spent in the stage
+  double wall_seconds = 0;  // wall time spent in the stage
+  double stage_time = 0;    // simulated time spent in the stage
   StateSummary summary;
   Branch branch = Branch::preparation;  // the label's first word (branch_of_label)
 };

@@ -16,9 +16,12 @@ StateSummary summarize(const SystemState& st, double zero_force) {
   const ContactSnapshot& c = st.contacts;
   for (int p = 0; p < c.size(); ++p) {
     const double f = c.normal_force[p];
-    if (f > zero_force) ++plus;
-    else if (f < -zero_force) ++minus;
-    else ++zero;
+    if (f > zero_force)
+      ++plus;
+    else if (f < -zero_force)
+      ++minus;
+    else
+      ++zero;
     if (c.state[p] & kDistant) ++s.distant;
   }
   const double per = n > 0 ? 2.0 / n : 0.0;

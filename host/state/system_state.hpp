@@ -18,8 +18,8 @@ struct SystemState {
   CellState cell;
   double time = 0.0;
   long long step = 0;
-  double pressure = 0.0;                     // imposed pressure P (absolute units)
-  double stress[2][2] = {{0, 0}, {0, 0}};    // sigma_ab from the contact forces
+  double pressure = 0.0;                   // imposed pressure P (absolute units)
+  double stress[2][2] = {{0, 0}, {0, 0}};  // sigma_ab from the contact forces
 };
 
 }  // namespace cohdem
