@@ -25,8 +25,11 @@ enum FieldFlag : unsigned {
 template <class Snapshot, class T>
 struct Column {
   using value_type = T;
+  // The member pointer through an alias: nvcc rewrites a declarator `T C::*x` as `T (C::*x)`,
+  // which the host compiler then warns about (-Wparentheses).
+  using Member = std::vector<T> Snapshot::*;
   const char* name;
-  std::vector<T> Snapshot::*values;
+  Member values;
   const char* unit;
   unsigned flags;
 

@@ -19,9 +19,12 @@ auto host_of(const View& v) {
 template <class F>
 void for_each_disk_array(const Particles& p, F&& f) {
   using S = ParticleSnapshot;
-#define COHDEM_DISK_SCALAR(accessor, T, column, unit, flags) f(p.accessor(), std::array{&S::column});
+  // The arrays' types are spelled out: nvcc's front end garbles their deduction from the
+  // member pointers.
+#define COHDEM_DISK_SCALAR(accessor, T, column, unit, flags) \
+  f(p.accessor(), std::array<Column<S, T>::Member, 1>{&S::column});
 #define COHDEM_DISK_VECTOR(accessor, T, column_x, column_y, unit, flags) \
-  f(p.accessor(), std::array{&S::column_x, &S::column_y});
+  f(p.accessor(), std::array<Column<S, T>::Member, 2>{&S::column_x, &S::column_y});
   COHDEM_DISK_FIELDS(COHDEM_DISK_SCALAR, COHDEM_DISK_VECTOR)
 #undef COHDEM_DISK_SCALAR
 #undef COHDEM_DISK_VECTOR
