@@ -104,13 +104,13 @@ def check_links(src, problems):
         if lib not in graph and folder != "kernels":
             problems.append(f"{folder}/CMakeLists.txt: no target_link_libraries for {lib}")
             continue
-        seen, todo = set(), [lib]
-        while todo:
-            t = todo.pop()
+        seen, pending = set(), [lib]
+        while pending:
+            t = pending.pop()
             for d in graph.get(t, ()):
                 if d not in seen:
                     seen.add(d)
-                    todo.append(d)
+                    pending.append(d)
         for d in sorted(seen):
             if d in library_layer and library_layer[d] != folder and library_layer[d] not in ALLOWED[folder]:
                 problems.append(f"{lib} links {d}: {folder}/ may depend only on {sorted(ALLOWED[folder]) or 'itself'}")
