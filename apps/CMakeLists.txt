@@ -1,9 +1,9 @@
 # The cohdem command-line program, one command_*.cpp per subcommand. The CUDA variant carries
 # the benchmark only.
-set(app_sources main.cpp global_options.cpp cli_checks.cpp command_bench.cpp bench/lammps_data.cpp
-    bench/workloads.cpp)
+set(app_sources main.cpp global_options.cpp core_count.cpp ensemble.cpp cli_checks.cpp command_bench.cpp
+    bench/lammps_data.cpp bench/workloads.cpp)
 if(NOT COHDEM_CUDA)
-  list(APPEND app_sources command_run.cpp command_info.cpp command_moduli.cpp command_render.cpp
+  list(APPEND app_sources command_run.cpp campaign_workers.cpp command_info.cpp command_moduli.cpp command_render.cpp
        command_analyze.cpp command_plot.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)
 endif()
 add_executable(cohdem ${app_sources})
@@ -28,5 +28,10 @@ if(NOT COHDEM_CUDA)
   target_compile_options(cohdem_observers PRIVATE ${COHDEM_WARNINGS})
   target_link_libraries(cohdem PRIVATE cohdem_host cohdem_observers)
   target_compile_definitions(cohdem PRIVATE COHDEM_WITH_HOST)
+endif()
+# MPI ensembles (ensemble.hpp) where an MPI is found; without it the program is one process.
+if(COHDEM_MPI)
+  target_link_libraries(cohdem PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(cohdem PRIVATE COHDEM_WITH_MPI)
 endif()
 target_compile_options(cohdem PRIVATE ${COHDEM_WARNINGS})

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -11,8 +12,11 @@
 #include <memory>
 #include <utility>
 
+#include "campaign_workers.hpp"
 #include "cli_checks.hpp"
 #include "commands.hpp"
+#include "core_count.hpp"
+#include "ensemble.hpp"
 #include "exit_codes.hpp"
 #include "host/dynamics/remaining_time.hpp"
 #include "host/io/run_file.hpp"
@@ -29,6 +33,8 @@ struct RunOptions {
   std::string scene_path;
   std::string output;  // overrides [output] directory when not empty
   bool check_only = false;
+  int jobs = 0;           // worker processes; 0: one per idle core, up to the samples
+  int sample_index = -1;  // a worker's one sample (campaign index); -1: the whole campaign
 };
 
 // "force, kinetic": the criteria of MODEL.md section 5 that did not hold at the end of the budget.
@@ -118,19 +124,11 @@ std::string seconds(double s) {
   return fmt::format("{:.1f} h", s / 3600);
 }
 
-int run_command(const RunOptions& options) {
-  Scene scene;
-  try {
-    scene = load_scene(options.scene_path);
-  } catch (const SceneError& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
-  }
-  if (!options.output.empty()) scene.output.directory = options.output;
-  const std::vector<SampleId> samples = campaign_samples(scene);
-  print_plan(scene, samples);
-  if (options.check_only) return kExitSuccess;
-
+// The samples `indices` of the campaign, in turn, in this process. `worker`: this process is one
+// of a campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to
+// the process that started it; `summary`: this process writes the summary after each sample.
+int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
+             bool summary) {
   try {
     CampaignClock clock;
     std::map<SampleType, std::vector<Stage>> plans;
@@ -141,10 +139,10 @@ int run_command(const RunOptions& options) {
       return int(std::count_if(plan.begin(), plan.begin() + std::min(upto, plan.size()),
                                [](const Stage& st) { return st.kind != Stage::Kind::fluid; }));
     };
-    for (const SampleId& id : samples) clock.total += dynamic_stages(id.type, plans.at(id.type).size());
+    for (const int k : indices) clock.total += dynamic_stages(samples[k].type, plans.at(samples[k].type).size());
     int done_before = 0;  // in the samples before this one
     bool any_failed = false;
-    for (size_t k = 0; k < samples.size(); ++k) {
+    for (const int k : indices) {
       const SampleId& id = samples[k];
       const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
       int stages_run = 0;
@@ -160,11 +158,12 @@ int run_command(const RunOptions& options) {
         std::string what = p.clusters >= 0
                                ? fmt::format("{} clusters", p.clusters)
                                : fmt::format("{} = {:.4g}", scene.pressure_name(), scene.reduced_pressure(p.pressure));
+        const std::string campaign = worker ? "" : fmt::format(" | campaign: about {} left", seconds(clock.eta()));
         fmt::print(stderr,
                    "[run] sample {}/{} {} | state {}/{} {} | t = {:.4g} T0 | {} | Phi = {:.4f} | KE/grain = {:.3g} | "
-                   "unbalance = {:.3g} | state: {} elapsed, at most {} left | campaign: about {} left\n",
+                   "unbalance = {:.3g} | state: {} elapsed, at most {} left{}\n",
                    k + 1, samples.size(), name, p.stage + 1, p.stages, p.info->label, p.time, what, p.phi,
-                   p.kinetic_per_grain, p.max_force, seconds(p.elapsed), seconds(p.eta), seconds(clock.eta()));
+                   p.kinetic_per_grain, p.max_force, seconds(p.elapsed), seconds(p.eta), campaign);
       };
       cb.stage_done = [&](const Stage& st, const StateRecord& r) {
         ++stages_run;
@@ -204,8 +203,7 @@ int run_command(const RunOptions& options) {
         fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       }
       done_before += dynamic_stages(id.type, plans.at(id.type).size());
-      const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
-      if (k + 1 == samples.size()) fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
+      if (summary) write_campaign_summary(scene, campaign_rows(scene));
     }
     return any_failed ? kExitNotEquilibrated : kExitSuccess;
   } catch (const NumericalFailure& e) {
@@ -220,16 +218,126 @@ int run_command(const RunOptions& options) {
   }
 }
 
+// How this process runs its share of the campaign: in itself on `threads` threads (jobs = 1),
+// or in `jobs` worker processes of `threads` threads each.
+struct Layout {
+  int jobs = 1, threads = 0;
+};
+
+// --jobs and --threads as given; what is left open fills the cores this process may use (the
+// idle ones, or under MPI its share of the node's) with one sample per core first.
+Layout choose_layout(const RunOptions& o, const GlobalOptions& global, const Ensemble& ensemble, int samples) {
+  const int cores = ensemble.mpi ? std::max(1, usable_cores() / ensemble.ranks_on_node) : cpu_threads(global);
+  Layout l;
+  l.jobs = o.jobs > 0 ? o.jobs : std::max(1, std::min(samples, cores));
+  l.jobs = std::max(1, std::min(l.jobs, samples));
+  l.threads = global.threads > 0 ? global.threads : std::max(1, cores / l.jobs);
+  return l;
+}
+
+int run_command(const RunOptions& options, const GlobalOptions& global, const Ensemble& ensemble,
+                const std::string& self) {
+  Scene scene;
+  try {
+    scene = load_scene(options.scene_path);
+  } catch (const SceneError& e) {
+    fmt::print(stderr, "cohdem: {}\n", e.what());
+    return kExitBadInput;
+  }
+  if (!options.output.empty()) scene.output.directory = options.output;
+  const std::vector<SampleId> samples = campaign_samples(scene);
+  if (options.sample_index >= 0) {  // a worker of a campaign (campaign_workers.hpp)
+    if (options.sample_index >= int(samples.size())) {
+      fmt::print(stderr, "cohdem: --sample-index {}: the scene's campaign has {} sample(s) (0 to {})\n",
+                 options.sample_index, samples.size(), samples.size() - 1);
+      return kExitBadInput;
+    }
+    // Whole lines, so that the workers' lines do not cut into each other's.
+    std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
+    return with_kokkos(global, [&] { return run_here(scene, samples, {options.sample_index}, true, false); });
+  }
+  // This rank's share: the samples k, k + K, ... (ensemble.hpp).
+  std::vector<int> mine;
+  for (int k = ensemble.rank; k < int(samples.size()); k += ensemble.size) mine.push_back(k);
+  const Layout layout = choose_layout(options, global, ensemble, std::max<int>(1, mine.size()));
+  const bool lead = ensemble.rank == 0;
+  if (lead) {
+    print_plan(scene, samples);
+    const std::string ranks = ensemble.size > 1 ? fmt::format("{} MPI ranks, each ", ensemble.size) : "";
+    if (layout.jobs > 1)
+      fmt::print("  processes: {}{} worker processes of {} thread(s), one sample each at a time\n", ranks,
+                 layout.jobs, layout.threads);
+    else
+      fmt::print("  processes: {}{} thread(s), one sample at a time\n", ranks, layout.threads);
+  }
+  if (options.check_only) return kExitSuccess;
+  std::fflush(stdout);
+
+  int status = kExitSuccess;
+  if (layout.jobs == 1) {
+    GlobalOptions here = global;
+    here.threads = layout.threads;
+    status = with_kokkos(here, [&] { return run_here(scene, samples, mine, false, lead); });
+  } else {
+    try {
+      WorkerPlan plan{self, {"run", options.scene_path, "-o", scene.output.directory}, layout.threads, layout.jobs};
+      int finished = 0;
+      double worker_seconds = 0;
+      run_workers(plan, mine, [&](const WorkerEnd& end) {
+        const SampleId& id = samples[end.sample];
+        const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
+        ++finished;
+        worker_seconds += end.seconds;
+        status = worse_exit(status, end.status);
+        if (end.signal != 0)
+          fmt::print(stderr, "cohdem: the worker of {} was killed by signal {}; its run file resumes as it is\n", name,
+                     end.signal);
+        else if (end.status == 127)
+          fmt::print(stderr, "cohdem: the worker of {} could not start {}\n", name, self);
+        // At most: the samples left, at the pace of those done, `jobs` at a time.
+        const int left = int(mine.size()) - finished;
+        fmt::print("campaign: {} of {} samples finished ({} after {:.1f} s, status {}){}\n", finished, mine.size(),
+                   name, end.seconds, end.status,
+                   left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs))
+                            : "");
+        std::fflush(stdout);
+        if (lead) write_campaign_summary(scene, campaign_rows(scene));
+      });
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "cohdem: {}\n", e.what());
+      status = worse_exit(status, kExitFailure);
+    }
+  }
+  ensemble_barrier(ensemble);  // every rank's samples are done: the summary covers them all
+  if (lead) {
+    try {
+      const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
+      fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "cohdem: {}\n", e.what());
+      status = worse_exit(status, kExitFailure);
+    }
+  }
+  return ensemble_worst_exit(ensemble, status);
+}
+
 }  // namespace
 
-Subcommand add_run_command(CLI::App& app, const GlobalOptions& global) {
+Subcommand add_run_command(CLI::App& app, const GlobalOptions& global, const Ensemble& ensemble,
+                           const std::string& self) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "run a scene: prepare the sample, apply the loading program");
   cmd->add_option("scene", o->scene_path, "scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--output", o->output, "folder of the run files (default: the scene's [output] directory)")
       ->check(folder_to_write());
   cmd->add_flag("--check", o->check_only, "validate the scene and print the plan, write nothing");
-  return {cmd, [o, &global] { return with_kokkos(global, [&] { return run_command(*o); }); }};
+  cmd->add_option("-j,--jobs", o->jobs,
+                  "samples run at once, each in its own process (default: one per idle core, up to the samples; "
+                  "under MPI, per rank)")
+      ->check(whole_in(1, kMaxThreads));
+  // A worker process of a campaign: not for users (no help line).
+  cmd->add_option("--sample-index", o->sample_index)->check(whole_index())->group("");
+  return {cmd, [o, &global, &ensemble, self] { return run_command(*o, global, ensemble, self); }};
 }
 
 }  // namespace cohdem::app

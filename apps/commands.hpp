@@ -7,6 +7,7 @@
 #include <functional>
 #include <string>
 
+#include "ensemble.hpp"
 #include "global_options.hpp"
 
 namespace cohdem::app {
@@ -19,7 +20,9 @@ struct Subcommand {
 };
 
 #if defined(COHDEM_WITH_HOST)
-Subcommand add_run_command(CLI::App& app, const GlobalOptions& global);
+// `self` also runs the campaign's worker processes (campaign_workers.hpp).
+Subcommand add_run_command(CLI::App& app, const GlobalOptions& global, const Ensemble& ensemble,
+                           const std::string& self);
 Subcommand add_info_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_analyze_command(CLI::App& app);

@@ -18,4 +18,17 @@ constexpr int kExitUnstableState = 3;
 // `cohdem run`: a NaN or an infinity in the dynamics (host/state/finite_watchdog.hpp).
 constexpr int kExitNumericalFailure = 4;
 
+// The status of several processes (a campaign's workers or ranks) is the worst of theirs: a bad
+// input first (nothing of it can run), then a numerical failure, an error, a missed goal.
+constexpr int kExitOrder[] = {kExitSuccess, kExitNotEquilibrated, kExitFailure, kExitNumericalFailure, kExitBadInput};
+constexpr int exit_severity(int status) {
+  for (int k = 0; k < 5; ++k)
+    if (kExitOrder[k] == status) return k;
+  return 2;  // a status of no meaning here (a crashed or unstartable process): an error
+}
+constexpr int exit_of_severity(int severity) { return kExitOrder[severity]; }
+constexpr int worse_exit(int a, int b) {
+  return exit_of_severity(exit_severity(a) >= exit_severity(b) ? exit_severity(a) : exit_severity(b));
+}
+
 }  // namespace cohdem::app

@@ -2,7 +2,12 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <fmt/core.h>
+
+#include <cstdlib>
+
 #include "cli_checks.hpp"
+#include "core_count.hpp"
 
 #if defined(_OPENMP)
 #include <omp.h>
@@ -11,13 +16,29 @@
 namespace cohdem::app {
 
 void add_global_options(CLI::App& app, GlobalOptions& options) {
-  app.add_option("--threads", options.threads, "number of CPU threads (default: OMP_NUM_THREADS or all cores)")
+  app.add_option("--threads", options.threads, "number of CPU threads (default: OMP_NUM_THREADS, or the cores idle at the start)")
       ->check(whole_in(1, kMaxThreads));
+}
+
+int cpu_threads(const GlobalOptions& options) {
+#if defined(_OPENMP)
+  if (options.threads > 0) return options.threads;
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  if (env && *env) return omp_get_max_threads();
+  const int usable = usable_cores(), idle = idle_cores();
+  if (idle < usable)
+    fmt::print(stderr, "cohdem: {} of {} cores busy with other work: running on {} thread(s) (--threads chooses)\n",
+               usable - idle, usable, idle);
+  return idle;
+#else
+  (void)options;
+  return 0;
+#endif
 }
 
 int with_kokkos(const GlobalOptions& options, const std::function<int()>& body) {
 #if defined(_OPENMP)
-  if (options.threads > 0) omp_set_num_threads(options.threads);
+  omp_set_num_threads(cpu_threads(options));
 #endif
   Kokkos::ScopeGuard guard;
   return body();

@@ -12,10 +12,14 @@ namespace cohdem::app {
 constexpr int kMaxThreads = 1024;
 
 struct GlobalOptions {
-  int threads = 0;  // 0: OMP_NUM_THREADS, or all cores
+  int threads = 0;  // 0: OMP_NUM_THREADS, or the idle cores (core_count.hpp)
 };
 
 void add_global_options(CLI::App& app, GlobalOptions& options);
+
+// The CPU threads a command runs on: --threads, else OMP_NUM_THREADS, else the cores idle at
+// this moment (a note on stderr when some are busy). 0 in a build without OpenMP.
+int cpu_threads(const GlobalOptions& options);
 
 // Runs `body` with Kokkos up, on the requested thread count; returns its exit status. Kokkos
 // comes up only after the command line is parsed, and only for the subcommands that run kernels.

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -30,9 +31,15 @@ int run_reporting(const cohdem::app::Subcommand& s) {
   }
 }
 
-}  // namespace
+// This program's own file: the worker processes it starts are this program, wherever they change
+// directory and however it was called.
+std::string this_program(const char* argv0) {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(argv0) : exe.string();
+}
 
-int main(int argc, char** argv) {
+int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
   using namespace cohdem::app;
   CLI::App app{"cohdem: discrete-element simulation of cohesive powders in 2D"};
   // At most one subcommand; none is refused below, after CLI11 has named any word it does not know.
@@ -42,7 +49,7 @@ int main(int argc, char** argv) {
   add_global_options(app, global);
   const std::vector<Subcommand> subcommands = {
 #if defined(COHDEM_WITH_HOST)
-    add_run_command(app, global),
+    add_run_command(app, global, ensemble, this_program(argv[0])),
     add_info_command(app),
     add_render_command(app),
     add_analyze_command(app),
@@ -64,4 +71,14 @@ int main(int argc, char** argv) {
   for (const Subcommand& s : subcommands) names += (names.empty() ? "" : ", ") + s.cli->get_name();
   fmt::print(stderr, "cohdem: a subcommand is required: {}\nRun with --help for more information.\n", names);
   return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // MPI first (before any thread starts), and only under mpirun (ensemble.hpp).
+  const cohdem::app::Ensemble ensemble = cohdem::app::start_ensemble(&argc, &argv);
+  const int status = dispatch(argc, argv, ensemble);
+  cohdem::app::finish_ensemble(ensemble);
+  return status;
 }

@@ -38,6 +38,18 @@ if(NOT COHDEM_CUDA)
   target_compile_definitions(cohdem::hdf5 INTERFACE ${HDF5_DEFINITIONS})
 endif()
 
+# MPI ensembles of samples (`mpirun -np K cohdem run`): optional; Open MPI from Debian.
+option(COHDEM_WITH_MPI "MPI ensembles of samples where an MPI is found" ON)
+set(COHDEM_MPI OFF)
+if(COHDEM_WITH_MPI AND NOT COHDEM_CUDA)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(COHDEM_MPI ON)
+  else()
+    message(STATUS "no MPI found: cohdem runs as one process (install libopenmpi-dev for ensembles)")
+  endif()
+endif()
+
 if(COHDEM_TESTS)
   find_package(GTest REQUIRED)
 endif()

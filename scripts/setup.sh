@@ -33,6 +33,7 @@ packages=(build-essential cmake pkg-config dpkg-dev xz-utils
   libeigen3-dev libsuitesparse-dev libfftw3-dev libosmesa6-dev libhdf5-dev libpng-dev
   libfreetype-dev fonts-dejavu-core
   libcli11-dev libtomlplusplus-dev libfmt-dev
+  libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev python3-matplotlib python3-h5py python3-numpy python3-scipy)
 
 missing=()

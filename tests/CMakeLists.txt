@@ -13,7 +13,9 @@ function(cohdem_add_test name)
                                              COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   foreach(threads 1 2)
     add_test(NAME ${name}_t${threads} COMMAND ${name})
-    set_tests_properties(${name}_t${threads} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false")
+    # PROCESSORS: `ctest -j2` runs a 2-thread test alone (docs/PERFORMANCE.md, "Under load").
+    set_tests_properties(${name}_t${threads} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads};OMP_PROC_BIND=false"
+                         PROCESSORS ${threads})
   endforeach()
 endfunction()
 
@@ -37,7 +39,7 @@ target_compile_options(determinism_probe PRIVATE ${COHDEM_WARNINGS})
 foreach(threads 1 2)
   add_test(NAME determinism_run_t${threads} COMMAND determinism_probe digest_t${threads}.txt)
   set_tests_properties(determinism_run_t${threads} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=${threads}"
-                       FIXTURES_SETUP determinism_t${threads})
+                       FIXTURES_SETUP determinism_t${threads} PROCESSORS ${threads})
 endforeach()
 add_test(NAME determinism_same_digest COMMAND ${CMAKE_COMMAND} -E compare_files digest_t1.txt digest_t2.txt)
 set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "determinism_t1;determinism_t2")
@@ -66,17 +68,25 @@ if(NOT COHDEM_CUDA)
   # The default scene, shortened, through the command-line program.
   add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh
            $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" TIMEOUT 900)
+  set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 900
+                       PROCESSORS 2)
+  # A campaign in worker processes and over 2 MPI ranks: bitwise the one-process run, resumed
+  # after a rank is killed (skipped, exit 77, without MPI).
+  add_test(NAME campaign_processes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_processes.sh $<TARGET_FILE:cohdem>
+           ${PROJECT_SOURCE_DIR})
+  set_tests_properties(campaign_processes PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2
+                       SKIP_RETURN_CODE 77 TIMEOUT 600)
   add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
-  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false"
+  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
                        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli_errors PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+  set_tests_properties(cli_errors PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
   cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_scene)
   cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
   cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)
   add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
            ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenes_validate PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
   # Stability at the extremes (docs/ACCURACY.md): the fast cells of scripts/extremes.sh, each of
   # which must equilibrate, report its budget missed or stop with a message; never crash, hang or
   # save a NaN. `ctest -L extremes`.
@@ -89,5 +99,6 @@ if(NOT COHDEM_CUDA)
   target_compile_options(test_loading_program PRIVATE ${COHDEM_WARNINGS})
   target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME test_loading_program COMMAND test_loading_program)
-  set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800)
+  set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800
+                       PROCESSORS 2)
 endif()

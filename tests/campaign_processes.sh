@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# A campaign of 4 samples (N = 200, cohesionless) run three ways: in this process one sample at a
+# time (the reference), in 2 worker processes (`--jobs 2`), and over 2 MPI ranks; each sample's
+# states must be bitwise the reference's, and so must the campaign summary. Then the MPI run is
+# killed while its ranks work (one rank by SIGKILL: mpirun ends the others) and run again: it
+# resumes and ends with the same states. Without mpirun or an MPI build, the MPI part is
+# skipped with a message (exit 77 after the rest passed).
+# usage: campaign_processes.sh COHDEM SOURCE_DIR
+set -euo pipefail
+cohdem=$1
+src=$2
+work=$(mktemp -d)
+trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
+cd "$work"
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+
+scene() {  # scene OUTPUT_DIRECTORY
+  sed -e 's/^seed = 1/seed = 1\nsamples = 4/' -e "s#^directory = .*#directory = \"$1\"#" \
+    "$src/scenes/cohesionless_small.toml"
+}
+same_as_reference() {  # same_as_reference DIR WHAT
+  for s in 1 2 3 4; do
+    "$py" "$src/tests/compare_run_files.py" "ref/cohesionless_s$s.h5" "$1/cohesionless_s$s.h5" > cmp.log ||
+      { cat cmp.log; echo "FAIL: $2: sample $s differs from the one-process run"; exit 1; }
+  done
+  cmp -s ref/campaign.csv "$1/campaign.csv" || { echo "FAIL: $2: campaign summary differs"; exit 1; }
+  echo "$2: the 4 samples and the summary are bitwise the one-process run's"
+}
+
+scene ref > ref.toml
+"$cohdem" --threads 1 run ref.toml --jobs 1 > ref.log 2>&1 || { cat ref.log; echo "FAIL: reference run"; exit 1; }
+grep -q 'processes: 1 thread(s), one sample at a time' ref.log || { cat ref.log; echo "FAIL: --jobs 1 layout"; exit 1; }
+
+scene jobs > jobs.toml
+"$cohdem" run jobs.toml --jobs 2 > jobs.log 2>&1 || { cat jobs.log; echo "FAIL: --jobs 2 run"; exit 1; }
+grep -q 'processes: 2 worker processes of 1 thread(s)' jobs.log || { cat jobs.log; echo "FAIL: --jobs 2 layout"; exit 1; }
+[ "$(grep -c '^campaign: [1-4] of 4 samples finished' jobs.log)" = 4 ] || { cat jobs.log; echo "FAIL: worker ends"; exit 1; }
+same_as_reference jobs "--jobs 2"
+# A worker's sample index outside the campaign is bad input.
+set +e
+"$cohdem" run jobs.toml --sample-index 4 > bad.log 2>&1
+rc=$?
+set -e
+[ $rc = 2 ] && grep -q 'has 4 sample(s)' bad.log || { cat bad.log; echo "FAIL: --sample-index 4 gave $rc"; exit 1; }
+
+if ! command -v mpirun > /dev/null || ! ldd "$cohdem" | grep -q libmpi; then
+  echo "SKIPPED: the MPI ensemble (no mpirun, or cohdem built without MPI)"
+  exit 77
+fi
+mpi=(mpirun --oversubscribe -np 2)
+[ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
+scene mpi > mpi.toml
+"${mpi[@]}" "$cohdem" run mpi.toml > mpi.log 2>&1 || { cat mpi.log; echo "FAIL: mpirun -np 2"; exit 1; }
+grep -q 'processes: 2 MPI ranks' mpi.log || { cat mpi.log; echo "FAIL: the ranks did not form one ensemble"; exit 1; }
+[ "$(grep -c '^scene ' mpi.log)" = 1 ] || { cat mpi.log; echo "FAIL: the plan printed by more than rank 0"; exit 1; }
+same_as_reference mpi "mpirun -np 2"
+
+# Killed while the ranks work: one rank gets SIGKILL as soon as a sample has its first dynamic
+# state under way (its fluid state saved); mpirun then ends the other.
+scene killed > killed.toml
+"${mpi[@]}" "$cohdem" run killed.toml > killed1.log 2>&1 &
+launcher=$!
+for _ in $(seq 1 600); do
+  [ -e killed/cohesionless_s3.h5 ] && break
+  sleep 0.05
+done
+rank=$(pgrep -f "^$cohdem run killed.toml" | tail -1 || true)
+[ -n "$rank" ] || { cat killed1.log; echo "FAIL: no rank found to kill"; exit 1; }
+kill -9 "$rank"
+set +e
+wait $launcher
+rc=$?
+set -e
+[ $rc != 0 ] || { cat killed1.log; echo "FAIL: the killed ensemble reported success"; exit 1; }
+"${mpi[@]}" "$cohdem" run killed.toml > killed2.log 2>&1 || { cat killed2.log; echo "FAIL: the resumed MPI run"; exit 1; }
+grep -q 'killed/cohesionless_s3.h5: resumed from state 0' killed2.log ||
+  { cat killed1.log killed2.log; echo "FAIL: the second run did not resume the interrupted sample"; exit 1; }
+same_as_reference killed "mpirun -np 2, killed and resumed"
