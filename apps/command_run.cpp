@@ -4,8 +4,8 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <map>
@@ -222,16 +222,27 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
 // or in `jobs` worker processes of `threads` threads each.
 struct Layout {
   int jobs = 1, threads = 0;
+  bool capped = false;  // fewer threads than free cores: the sample is too small for more
 };
 
+// At most one thread per this many disks of a sample, unless the user chose the thread count.
+// A kernel launch's fork-join is a fixed cost: at N = 1400 the relaxations run 1.2-1.4 times
+// faster on 1 thread than on 2 (the aggregation 1.25 times slower), the default scene as fast;
+// at N = 2800 the aggregation runs 1.26 times faster on 2 (docs/PERFORMANCE.md, "Threads per
+// sample").
+constexpr int kDisksPerThread = 1000;
+
 // --jobs and --threads as given; what is left open fills the cores this process may use (the
-// idle ones, or under MPI its share of the node's) with one sample per core first.
-Layout choose_layout(const RunOptions& o, const GlobalOptions& global, const Ensemble& ensemble, int samples) {
-  const int cores = ensemble.mpi ? std::max(1, usable_cores() / ensemble.ranks_on_node) : cpu_threads(global);
+// idle ones, or under MPI its share of the node's) with one sample per core first, then with
+// threads up to one per kDisksPerThread disks.
+Layout choose_layout(const RunOptions& o, const GlobalOptions& global, const Ensemble& ensemble, int samples,
+                     int disks) {
+  const int cores = ensemble.mpi ? std::max(1, usable_cores() / ensemble.ranks_on_node) : idle_cores_noted();
+  const int given = threads_given(global) ? cpu_threads(global) : 0;
   Layout l;
-  l.jobs = o.jobs > 0 ? o.jobs : std::max(1, std::min(samples, cores));
-  l.jobs = std::max(1, std::min(l.jobs, samples));
-  l.threads = global.threads > 0 ? global.threads : std::max(1, cores / l.jobs);
+  l.jobs = std::clamp(o.jobs > 0 ? o.jobs : cores / std::max(1, given), 1, samples);
+  l.threads = given > 0 ? given : std::clamp(cores / l.jobs, 1, std::max(1, disks / kDisksPerThread));
+  l.capped = given == 0 && l.threads < cores / l.jobs;
   return l;
 }
 
@@ -259,16 +270,20 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
   // This rank's share: the samples k, k + K, ... (ensemble.hpp).
   std::vector<int> mine;
   for (int k = ensemble.rank; k < int(samples.size()); k += ensemble.size) mine.push_back(k);
-  const Layout layout = choose_layout(options, global, ensemble, std::max<int>(1, mine.size()));
+  const Layout layout = choose_layout(options, global, ensemble, std::max<int>(1, mine.size()), scene.sample.n);
   const bool lead = ensemble.rank == 0;
   if (lead) {
     print_plan(scene, samples);
     const std::string ranks = ensemble.size > 1 ? fmt::format("{} MPI ranks, each ", ensemble.size) : "";
     if (layout.jobs > 1)
-      fmt::print("  processes: {}{} worker processes of {} thread(s), one sample each at a time\n", ranks,
-                 layout.jobs, layout.threads);
+      fmt::print("  processes: {}{} worker processes of {} thread(s), one sample each at a time\n", ranks, layout.jobs,
+                 layout.threads);
     else
-      fmt::print("  processes: {}{} thread(s), one sample at a time\n", ranks, layout.threads);
+      fmt::print("  processes: {}{} thread(s), one sample at a time{}\n", ranks, layout.threads,
+                 layout.capped ? fmt::format(" (N = {}: at most one thread per {} disks; --threads "
+                                             "chooses)",
+                                             scene.sample.n, kDisksPerThread)
+                               : "");
   }
   if (options.check_only) return kExitSuccess;
   std::fflush(stdout);
@@ -296,10 +311,10 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
           fmt::print(stderr, "cohdem: the worker of {} could not start {}\n", name, self);
         // At most: the samples left, at the pace of those done, `jobs` at a time.
         const int left = int(mine.size()) - finished;
-        fmt::print("campaign: {} of {} samples finished ({} after {:.1f} s, status {}){}\n", finished, mine.size(),
-                   name, end.seconds, end.status,
-                   left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs))
-                            : "");
+        fmt::print(
+            "campaign: {} of {} samples finished ({} after {:.1f} s, status {}){}\n", finished, mine.size(), name,
+            end.seconds, end.status,
+            left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs)) : "");
         std::fflush(stdout);
         if (lead) write_campaign_summary(scene, campaign_rows(scene));
       });

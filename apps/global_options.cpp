@@ -16,8 +16,22 @@
 namespace cohdem::app {
 
 void add_global_options(CLI::App& app, GlobalOptions& options) {
-  app.add_option("--threads", options.threads, "number of CPU threads (default: OMP_NUM_THREADS, or the cores idle at the start)")
+  app.add_option("--threads", options.threads,
+                 "number of CPU threads (default: OMP_NUM_THREADS, or the cores idle at the start)")
       ->check(whole_in(1, kMaxThreads));
+}
+
+int idle_cores_noted() {
+  const int usable = usable_cores(), idle = idle_cores();
+  if (idle < usable)
+    fmt::print(stderr, "cohdem: {} of {} cores busy with other work: running on {} of them (--threads chooses)\n",
+               usable - idle, usable, idle);
+  return idle;
+}
+
+bool threads_given(const GlobalOptions& options) {
+  const char* env = std::getenv("OMP_NUM_THREADS");
+  return options.threads > 0 || (env && *env);
 }
 
 int cpu_threads(const GlobalOptions& options) {
@@ -25,11 +39,7 @@ int cpu_threads(const GlobalOptions& options) {
   if (options.threads > 0) return options.threads;
   const char* env = std::getenv("OMP_NUM_THREADS");
   if (env && *env) return omp_get_max_threads();
-  const int usable = usable_cores(), idle = idle_cores();
-  if (idle < usable)
-    fmt::print(stderr, "cohdem: {} of {} cores busy with other work: running on {} thread(s) (--threads chooses)\n",
-               usable - idle, usable, idle);
-  return idle;
+  return idle_cores_noted();
 #else
   (void)options;
   return 0;

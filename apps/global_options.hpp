@@ -20,6 +20,10 @@ void add_global_options(CLI::App& app, GlobalOptions& options);
 // The CPU threads a command runs on: --threads, else OMP_NUM_THREADS, else the cores idle at
 // this moment (a note on stderr when some are busy). 0 in a build without OpenMP.
 int cpu_threads(const GlobalOptions& options);
+// Whether the user chose the thread count (--threads or OMP_NUM_THREADS).
+bool threads_given(const GlobalOptions& options);
+// The cores idle now (core_count.hpp), with a note on stderr when some are busy.
+int idle_cores_noted();
 
 // Runs `body` with Kokkos up, on the requested thread count; returns its exit status. Kokkos
 // comes up only after the command line is parsed, and only for the subcommands that run kernels.
