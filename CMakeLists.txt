@@ -8,9 +8,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 
-# COHDEM_CUDA: the kernels, their tests and the benchmark only, compiled by nvcc_wrapper for a
-# CUDA-enabled Kokkos. The host layers (HDF5, CHOLMOD, FFTW, OSMesa) stay in the CPU build.
-option(COHDEM_CUDA "Build the CUDA variant (kernels, kernel tests, benchmark)" OFF)
+# COHDEM_CUDA: the whole project (kernels, host layers, the program, the tests) compiled by
+# nvcc_wrapper for a CUDA-enabled Kokkos. The scene layer, which runs no kernel and reads TOML
+# through toml++ (which nvcc cannot parse), is compiled by the host compiler alone.
+option(COHDEM_CUDA "Build the CUDA variant" OFF)
 option(COHDEM_TESTS "Build the tests" ON)
 # COHDEM_NATIVE: the kernels compiled for the instruction set of the machine that builds them
 # (-march=native). What pays is the fused multiply-add that baseline x86-64 lacks: 5-10% on the
@@ -25,10 +26,8 @@ include(cmake/Dependencies.cmake)
 set(COHDEM_WARNINGS -Wall -Wextra)
 
 add_subdirectory(kernels)
-if(NOT COHDEM_CUDA)
-  add_subdirectory(host)
-  add_subdirectory(render)
-endif()
+add_subdirectory(host)
+add_subdirectory(render)
 add_subdirectory(apps)
 if(COHDEM_TESTS)
   enable_testing()

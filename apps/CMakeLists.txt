@@ -1,11 +1,8 @@
-# The cohdem command-line program, one command_*.cpp per subcommand. The CUDA variant carries
-# the benchmark only.
+# The cohdem command-line program, one command_*.cpp per subcommand.
 set(app_sources main.cpp global_options.cpp core_count.cpp ensemble.cpp cli_checks.cpp command_bench.cpp
     bench/lammps_data.cpp bench/workloads.cpp)
-if(NOT COHDEM_CUDA)
-  list(APPEND app_sources command_run.cpp campaign_workers.cpp command_info.cpp command_moduli.cpp command_render.cpp
-       command_analyze.cpp command_plot.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)
-endif()
+list(APPEND app_sources command_run.cpp campaign_workers.cpp command_info.cpp command_moduli.cpp command_render.cpp
+     command_analyze.cpp command_plot.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)
 add_executable(cohdem ${app_sources})
 target_include_directories(cohdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cohdem PRIVATE cohdem_kernels CLI11::CLI11 fmt::fmt)
@@ -20,15 +17,13 @@ if(${peer_archive} IS_NEWER_THAN ${peer_stamp})
   file(TOUCH ${peer_stamp})
 endif()
 target_compile_definitions(cohdem PRIVATE COHDEM_PEER_DATA_DIR="${COHDEM_PEER_DATA_DIR}")
-if(NOT COHDEM_CUDA)
-  # The observers of a scene, wired into the sample runner: also linked by the tests that run
-  # whole samples.
-  add_library(cohdem_observers STATIC state_observers.cpp)
-  target_link_libraries(cohdem_observers PUBLIC cohdem_protocol PRIVATE cohdem_elastic cohdem_analysis cohdem_pictures)
-  target_compile_options(cohdem_observers PRIVATE ${COHDEM_WARNINGS})
-  target_link_libraries(cohdem PRIVATE cohdem_host cohdem_observers)
-  target_compile_definitions(cohdem PRIVATE COHDEM_WITH_HOST)
-endif()
+# The observers of a scene, wired into the sample runner: also linked by the tests that run
+# whole samples.
+add_library(cohdem_observers STATIC state_observers.cpp)
+target_link_libraries(cohdem_observers PUBLIC cohdem_protocol PRIVATE cohdem_elastic cohdem_analysis cohdem_pictures)
+target_compile_options(cohdem_observers PRIVATE ${COHDEM_WARNINGS})
+target_link_libraries(cohdem PRIVATE cohdem_host cohdem_observers)
+target_compile_definitions(cohdem PRIVATE COHDEM_WITH_HOST)
 # MPI ensembles (ensemble.hpp) where an MPI is found; without it the program is one process.
 if(COHDEM_MPI)
   target_link_libraries(cohdem PRIVATE MPI::MPI_CXX)

@@ -19,7 +19,7 @@ function(cohdem_add_test name)
   endforeach()
 endfunction()
 
-# Kernel tests (also built in the CUDA variant).
+# Kernel tests.
 cohdem_add_test(test_pair_dynamics SOURCES test_pair_dynamics.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_contact_law SOURCES test_contact_law.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_pair_loops SOURCES test_pair_loops.cpp LIBS cohdem_kernels)
@@ -44,61 +44,59 @@ endforeach()
 add_test(NAME determinism_same_digest COMMAND ${CMAKE_COMMAND} -E compare_files digest_t1.txt digest_t2.txt)
 set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "determinism_t1;determinism_t2")
 
-if(NOT COHDEM_CUDA)
-  # Each host test links the lowest layer that holds what it tests: that it links at all shows
-  # the layer needs nothing above it (dynamics and protocol link without CHOLMOD, FFTW, OSMesa).
-  # The include direction and the libraries' link closures are checked from the sources, and
-  # the check is shown to catch each kind of crossing.
-  add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
-           ${PROJECT_SOURCE_DIR})
-  add_test(NAME include_layers_catches COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_fails.sh
-           ${PROJECT_SOURCE_DIR})
-  cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_io cohdem::hdf5)
-  # The field tables drive every list of the fields (copies, run file, order, watchdog, digest).
-  cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_io cohdem::hdf5)
-  # Host-layer tests.
-  cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_protocol)
-  cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
-  cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_dynamics)
-  cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_protocol)
-  cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host cohdem_observers)
-  cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)
-  cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host cohdem::hdf5)
+# Each host test links the lowest layer that holds what it tests: that it links at all shows
+# the layer needs nothing above it (dynamics and protocol link without CHOLMOD, FFTW, OSMesa).
+# The include direction and the libraries' link closures are checked from the sources, and
+# the check is shown to catch each kind of crossing.
+add_test(NAME include_layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.py
+         ${PROJECT_SOURCE_DIR})
+add_test(NAME include_layers_catches COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_fails.sh
+         ${PROJECT_SOURCE_DIR})
+cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_io cohdem::hdf5)
+# The field tables drive every list of the fields (copies, run file, order, watchdog, digest).
+cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_io cohdem::hdf5)
+# Host-layer tests.
+cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_protocol)
+cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
+cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_dynamics)
+cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_protocol)
+cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host cohdem_observers)
+cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)
+cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host cohdem::hdf5)
 
-  # The default scene, shortened, through the command-line program.
-  add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh
-           $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 900
-                       PROCESSORS 2)
-  # A campaign in worker processes and over 2 MPI ranks: bitwise the one-process run, resumed
-  # after a rank is killed (skipped, exit 77, without MPI).
-  add_test(NAME campaign_processes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_processes.sh $<TARGET_FILE:cohdem>
-           ${PROJECT_SOURCE_DIR})
-  set_tests_properties(campaign_processes PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2
-                       SKIP_RETURN_CODE 77 TIMEOUT 600)
-  add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
-  set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
-                       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli_errors PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
-  cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_scene)
-  cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
-  cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)
-  add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
-           ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenes_validate PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
-  # Stability at the extremes (docs/ACCURACY.md): the fast cells of scripts/extremes.sh, each of
-  # which must equilibrate, report its budget missed or stop with a message; never crash, hang or
-  # save a NaN. `ctest -L extremes`.
-  add_test(NAME extremes_fast COMMAND ${PROJECT_SOURCE_DIR}/scripts/extremes.sh $<TARGET_FILE:cohdem> --fast)
-  set_tests_properties(extremes_fast PROPERTIES LABELS extremes TIMEOUT 300
-                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
-  # Short preparations and programs: minutes, so run once, with 2 threads.
-  add_executable(test_loading_program test_loading_program.cpp)
-  target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_protocol)
-  target_compile_options(test_loading_program PRIVATE ${COHDEM_WARNINGS})
-  target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_test(NAME test_loading_program COMMAND test_loading_program)
-  set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800
-                       PROCESSORS 2)
-endif()
+# The default scene, shortened, through the command-line program.
+add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh
+         $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 900
+                     PROCESSORS 2)
+# A campaign in worker processes and over 2 MPI ranks: bitwise the one-process run, resumed
+# after a rank is killed (skipped, exit 77, without MPI).
+add_test(NAME campaign_processes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_processes.sh $<TARGET_FILE:cohdem>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(campaign_processes PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
+set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
+                     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_errors PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_scene)
+cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
+cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)
+add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(scenes_validate PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
+# Stability at the extremes (docs/ACCURACY.md): the fast cells of scripts/extremes.sh, each of
+# which must equilibrate, report its budget missed or stop with a message; never crash, hang or
+# save a NaN. `ctest -L extremes`.
+add_test(NAME extremes_fast COMMAND ${PROJECT_SOURCE_DIR}/scripts/extremes.sh $<TARGET_FILE:cohdem> --fast)
+set_tests_properties(extremes_fast PROPERTIES LABELS extremes TIMEOUT 300
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+# Short preparations and programs: minutes, so run once, with 2 threads.
+add_executable(test_loading_program test_loading_program.cpp)
+target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_protocol)
+target_compile_options(test_loading_program PRIVATE ${COHDEM_WARNINGS})
+target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME test_loading_program COMMAND test_loading_program)
+set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800
+                     PROCESSORS 2)
