@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "exit_codes.hpp"
+#include "host/dynamics/interruption.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -54,6 +55,9 @@ pid_t start_worker(const WorkerPlan& plan, int sample) {
   if (pid == 0) {
     // Only async-signal-safe calls between fork and exec: this process may run OpenMP threads.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
+    // Its own process group: a terminal's Ctrl-C reaches the parent alone, which passes it on
+    // once (a second SIGINT would kill a worker at once, stop_signals.hpp).
+    setpgid(0, 0);
     if (getppid() != parent) _exit(kExitFailure);  // the parent died before the line above
     execve(argv[0], argv.data(), envp.data());
     _exit(127);
@@ -68,7 +72,15 @@ std::vector<WorkerEnd> run_workers(const WorkerPlan& plan, const std::vector<int
   std::vector<WorkerEnd> ends;
   std::map<pid_t, Running> running;
   size_t next = 0;
+  bool passed_on = false;  // a stop signal passed to the workers
   while (next < samples.size() || !running.empty()) {
+    if (const int signal = stop_requested(); signal != 0) {
+      next = samples.size();  // no new worker; those running stop between two steps
+      if (!passed_on)
+        for (const auto& [pid, r] : running) kill(pid, signal);
+      passed_on = true;
+      if (running.empty()) break;
+    }
     while (next < samples.size() && int(running.size()) < plan.jobs) {
       running[start_worker(plan, samples[next])] = {samples[next], Clock::now()};
       ++next;
@@ -76,7 +88,7 @@ std::vector<WorkerEnd> run_workers(const WorkerPlan& plan, const std::vector<int
     int wstatus = 0;
     const pid_t pid = waitpid(-1, &wstatus, 0);
     if (pid < 0) {
-      if (errno == EINTR) continue;
+      if (errno == EINTR) continue;  // a signal: the loop's head passes a stop on
       throw std::runtime_error(std::string("waiting for the worker processes: ") + std::strerror(errno));
     }
     const auto it = running.find(pid);

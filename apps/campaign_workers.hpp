@@ -29,7 +29,9 @@ struct WorkerEnd {
 // Runs `self --threads T run_args... --sample-index K` for each K of `samples`, in order, at most
 // `jobs` at once; `finished` is called as each one ends. The workers die with this process
 // (PR_SET_PDEATHSIG): a killed campaign leaves no worker writing behind it, and its run files
-// resume as they are. Throws std::runtime_error when a process cannot be started.
+// resume as they are. A SIGINT or SIGTERM of this process (stop_signals.hpp) is passed on to the
+// running workers, which stop between two steps, and starts no other. Throws std::runtime_error
+// when a process cannot be started.
 std::vector<WorkerEnd> run_workers(const WorkerPlan& plan, const std::vector<int>& samples,
                                    const std::function<void(const WorkerEnd&)>& finished);
 

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "bench/bench_options.hpp"
@@ -26,35 +27,52 @@ namespace cohdem::app {
 namespace {
 
 int run_child(const BenchOptions& o) {
-  const PeerState peer = read_lammps_data(peer_state_file(o.data_dir, o.child_state, o.child_n));
+  const PeerState peer = peer_state(o.data_dir, o.child_state, o.child_n);
   const ContactParams params = workload_params(o.child_state);
-  DemCore core(params, NeighborSettings{params.f0 > 0 ? params.d0 : 0.0, 0.1, 1.0});
+  // `child_batch` copies of the state stepped together (DemCore::step_together), as a batched
+  // campaign steps its samples.
+  std::vector<std::unique_ptr<DemCore>> cores;
   // Stored along a Hilbert curve, as the engine stores the samples it prepares (LAMMPS likewise
   // sorts its atoms spatially, every 1000 steps by default).
-  copy_to_device(reordered(peer.particles, hilbert_order(peer.particles, peer.length)), core.particles());
+  const ParticleSnapshot sorted = reordered(peer.particles, hilbert_order(peer.particles, peer.length));
   PeriodicCell cell;
   cell.length[0] = peer.length[0];
   cell.length[1] = peer.length[1];
+  for (int b = 0; b < o.child_batch; ++b) {
+    cores.push_back(std::make_unique<DemCore>(params, NeighborSettings{params.f0 > 0 ? params.d0 : 0.0, 0.1, 1.0}));
+    DemCore& core = *cores.back();
+    copy_to_device(sorted, core.particles());
+    core.set_local_damping(o.local_damping);
+    if (o.scalar_pairs) core.set_pair_loop(PairLoop::kScalar);
+    core.evaluate(cell);
+  }
   const double dt = 0.05 * std::sqrt(0.25 / params.k_n);  // the peer's time step
-  core.set_local_damping(o.local_damping);
-  if (o.scalar_pairs) core.set_pair_loop(PairLoop::kScalar);
-  core.evaluate(cell);
-  for (int k = 0; k < 500; ++k) core.step(dt, cell, cell);  // warm-up
-  const int builds_before = core.neighbor_list().builds();
-  StepTotals t;
+  std::vector<StepRequest> requests(cores.size());
+  const auto step_all = [&] {
+    for (size_t b = 0; b < cores.size(); ++b) {
+      requests[b].core = cores[b].get();
+      requests[b].dt = dt;
+      requests[b].mid = requests[b].after = cell;
+    }
+    DemCore::step_together(requests);
+  };
+  for (int k = 0; k < 500; ++k) step_all();  // warm-up
+  const DemCore& first = *cores.front();
+  const int builds_before = first.neighbor_list().builds();
   std::vector<double> blocks;
   for (int r = 0; r < o.repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < o.steps; ++k) t = core.step(dt, cell, cell);
+    for (int k = 0; k < o.steps; ++k) step_all();
     Kokkos::fence();
     blocks.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(blocks.begin(), blocks.end());
   const double best = blocks.front(), median = blocks[blocks.size() / 2];
-  const double steps = double(o.child_n) * o.steps;
-  std::printf("RESULT %s %d %d %d %.6f %.6e %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n,
+  const double steps = double(o.child_n) * o.child_batch * o.steps;
+  std::printf("RESULT %s %d %d %d %d %.6f %.6e %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n, o.child_batch,
               ExecSpace().concurrency(), o.steps, best, steps / best, steps / median,
-              core.neighbor_list().builds() - builds_before, 2.0 * t.touching / o.child_n, core.contacts().size());
+              first.neighbor_list().builds() - builds_before, 2.0 * requests.front().totals.touching / o.child_n,
+              first.contacts().size());
   return kExitSuccess;
 }
 
@@ -65,40 +83,52 @@ int run_children(const BenchOptions& o, const std::string& self) {
       "skin 0.1 a, local damping {}, backend {}, pair loop {}\n",
       o.steps, o.repeats, o.local_damping, ExecSpace::name(),
       pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");
-  fmt::print("{:>11} {:>6} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "threads", "seconds",
-             "particle-steps/s", "median", "rebuilds", "z", "pairs");
-  std::map<std::pair<std::string, int>, std::map<int, double>> rate;
+  fmt::print("{:>11} {:>6} {:>5} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "batch", "threads",
+             "seconds", "particle-steps/s", "median", "rebuilds", "z", "pairs");
+  std::map<std::pair<std::string, int>, std::map<int, double>> rate;            // batch 1, by threads
+  std::map<std::tuple<std::string, int, int>, std::map<int, double>> by_batch;  // by batch
   for (const std::string& state : o.states) {
     for (const int n : o.sizes) {
-      for (const int th : o.thread_counts) {
-        std::string cmd = fmt::format(
-            "'{}' --threads {} bench --child --child-n {} --child-state {} --steps {} --repeats {} --local-damping {}",
-            self, th, n, state, o.steps, o.repeats, o.local_damping);
-        cmd += fmt::format(" --data '{}'", o.data_dir);
-        if (o.scalar_pairs) cmd += " --scalar-pairs";
-        FILE* pipe = popen(cmd.c_str(), "r");
-        if (!pipe) throw std::runtime_error("cannot start " + cmd);
-        char buf[512];
-        std::string result;
-        while (std::fgets(buf, sizeof buf, pipe)) {
-          if (std::string(buf).rfind("RESULT", 0) == 0) result = buf;
+      for (const int batch : o.batches) {
+        for (const int th : o.thread_counts) {
+          std::string cmd = fmt::format(
+              "'{}' --threads {} bench --child --child-n {} --child-state {} --child-batch {} --steps {} --repeats {} "
+              "--local-damping {}",
+              self, th, n, state, batch, o.steps, o.repeats, o.local_damping);
+          cmd += fmt::format(" --data '{}'", o.data_dir);
+          if (o.scalar_pairs) cmd += " --scalar-pairs";
+          FILE* pipe = popen(cmd.c_str(), "r");
+          if (!pipe) throw std::runtime_error("cannot start " + cmd);
+          char buf[512];
+          std::string result;
+          while (std::fgets(buf, sizeof buf, pipe)) {
+            if (std::string(buf).rfind("RESULT", 0) == 0) result = buf;
+          }
+          const int rc = pclose(pipe);
+          if (rc != 0 || result.empty()) {
+            fmt::print(stderr, "cohdem bench: measurement failed: {}\n", cmd);
+            return kExitFailure;
+          }
+          std::istringstream in(result.substr(7));
+          std::string st;
+          int nn, bb, threads, steps, rebuilds, pairs;
+          double seconds, ps, median, z;
+          in >> st >> nn >> bb >> threads >> steps >> seconds >> ps >> median >> rebuilds >> z >> pairs;
+          if (bb == 1) rate[{state, n}][threads] = ps;
+          by_batch[{state, n, threads}][bb] = ps;
+          fmt::print("{:>11} {:>6} {:>5} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, bb, threads,
+                     seconds, ps, median, rebuilds, z, pairs);
+          std::fflush(stdout);
         }
-        const int rc = pclose(pipe);
-        if (rc != 0 || result.empty()) {
-          fmt::print(stderr, "cohdem bench: measurement failed: {}\n", cmd);
-          return kExitFailure;
-        }
-        std::istringstream in(result.substr(7));
-        std::string st;
-        int nn, threads, steps, rebuilds, pairs;
-        double seconds, ps, median, z;
-        in >> st >> nn >> threads >> steps >> seconds >> ps >> median >> rebuilds >> z >> pairs;
-        rate[{state, n}][threads] = ps;
-        fmt::print("{:>11} {:>6} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, threads, seconds,
-                   ps, median, rebuilds, z, pairs);
-        std::fflush(stdout);
       }
     }
+  }
+  for (const auto& [key, rates] : by_batch) {
+    if (rates.size() < 2 || !rates.count(1)) continue;
+    std::string line;
+    for (const auto& [b, ps] : rates) line += fmt::format(" B = {}: {:.2f}x", b, ps / rates.at(1));
+    fmt::print("batch throughput over B = 1 {:>11} N = {:>6}, {} thread(s):{}\n", std::get<0>(key), std::get<1>(key),
+               std::get<2>(key), line);
   }
   for (const auto& [key, by_threads] : rate) {
     if (by_threads.count(1) && by_threads.count(2)) {
@@ -120,7 +150,12 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
       ->check(CLI::ExistingDirectory);
   // Lists: comma-separated, each item checked on its own.
   const CLI::Validator size = whole_positive();
-  cmd->add_option("--sizes", o->sizes, "comma-separated N")->delimiter(',')->capture_default_str()->check(size);
+  cmd->add_option("--sizes", o->sizes,
+                  "comma-separated N: the peer states 1400, 5600, 10976, or tiled from them 98784, 113400, 889056, "
+                  "1020600")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(size);
   cmd->add_option("--states", o->states, "comma-separated workloads: A, A-cohesive, B-cohesive")
       ->delimiter(',')
       ->capture_default_str()
@@ -129,6 +164,12 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
       ->delimiter(',')
       ->capture_default_str()
       ->check(whole_in(1, kMaxThreads));
+  cmd->add_option("--batch", o->batches,
+                  "comma-separated numbers of samples stepped together (copies of the state, their kernels in "
+                  "shared launches)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(whole_in(1, 1024));
   cmd->add_option("--steps", o->steps, "timed steps per measurement")->capture_default_str()->check(size);
   cmd->add_option("--repeats", o->repeats,
                   "timed blocks of --steps per measurement; the fastest and the median are reported "
@@ -165,6 +206,7 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
 #endif
   // Child mode, for the measurements run_children starts.
   CLI::Option* child_n = cmd->add_option("--child-n", o->child_n)->group("")->check(size);
+  cmd->add_option("--child-batch", o->child_batch)->group("")->check(whole_in(1, 1024));
   CLI::Option* child_state =
       cmd->add_option("--child-state", o->child_state)->group("")->check(CLI::IsMember(workload_names()));
   cmd->add_flag("--child", o->child, "internal: one measurement in this process")

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -18,13 +19,18 @@
 #include "core_count.hpp"
 #include "ensemble.hpp"
 #include "exit_codes.hpp"
+#include "host/dynamics/interruption.hpp"
+#include "host/dynamics/lockstep.hpp"
 #include "host/dynamics/remaining_time.hpp"
 #include "host/io/run_file.hpp"
 #include "host/protocol/campaign.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
 #include "host/state/finite_watchdog.hpp"
+#include "kernels/batched_launch.hpp"
+#include "output_lock.hpp"
 #include "state_observers.hpp"
+#include "stop_signals.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -34,6 +40,7 @@ struct RunOptions {
   std::string output;  // overrides [output] directory when not empty
   bool check_only = false;
   int jobs = 0;           // worker processes; 0: one per idle core, up to the samples
+  int batch = 0;          // samples stepped together in one process; 0: the build's default
   int sample_index = -1;  // a worker's one sample (campaign index); -1: the whole campaign
 };
 
@@ -124,11 +131,12 @@ std::string seconds(double s) {
   return fmt::format("{:.1f} h", s / 3600);
 }
 
-// The samples `indices` of the campaign, in turn, in this process. `worker`: this process is one
-// of a campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to
-// the process that started it; `summary`: this process writes the summary after each sample.
+// The samples `indices` of the campaign in this process, `batch` at a time stepped together
+// (host/dynamics/lockstep.hpp), in turn when `batch` is 1. `worker`: this process is one of a
+// campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to the
+// process that started it; `summary`: this process writes the summary after each sample.
 int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
-             bool summary) {
+             bool summary, int batch) {
   try {
     CampaignClock clock;
     std::map<SampleType, std::vector<Stage>> plans;
@@ -139,10 +147,22 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       return int(std::count_if(plan.begin(), plan.begin() + std::min(upto, plan.size()),
                                [](const Stage& st) { return st.kind != Stage::Kind::fluid; }));
     };
-    for (const int k : indices) clock.total += dynamic_stages(samples[k].type, plans.at(samples[k].type).size());
-    int done_before = 0;  // in the samples before this one
-    bool any_failed = false;
+    // The dynamic stages of each sample done, counted into the campaign's clock.
+    std::map<int, int> counted;
     for (const int k : indices) {
+      const std::string path = sample_file(scene, samples[k]);
+      const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
+      counted[k] = dynamic_stages(samples[k].type, saved);
+      clock.total += dynamic_stages(samples[k].type, plans.at(samples[k].type).size());
+    }
+    const auto count_done = [&] {
+      clock.done = 0;
+      for (const auto& [k, n] : counted) clock.done += n;
+    };
+    count_done();
+    bool any_failed = false;
+    int stopped_by = 0;  // the signal that stopped a sample
+    const auto run_one = [&](int k, Lockstep* lockstep) {
       const SampleId& id = samples[k];
       const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
       int stages_run = 0;
@@ -150,8 +170,8 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
       if (saved > 0 && saved < int(plans.at(id.type).size()))
         fmt::print("{}: resumed from state {}\n", path, saved - 1);
-      clock.done = done_before + dynamic_stages(id.type, saved);
       SampleCallbacks cb;
+      cb.lockstep = lockstep;
       cb.progress_seconds = scene.output.progress_seconds;
       cb.observers = scene_observers(scene);
       cb.progress = [&](const StageProgress& p) {
@@ -168,7 +188,8 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       cb.stage_done = [&](const Stage& st, const StateRecord& r) {
         ++stages_run;
         if (st.kind != Stage::Kind::fluid) {
-          ++clock.done;
+          ++counted[k];
+          count_done();
           ++clock.finished_here;
           clock.seconds_here += r.wall_seconds;
         }
@@ -185,7 +206,14 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
                      scene.program.stop_on_failure ? "; the sample stops here" : "; going on");
         std::fflush(stdout);
       };
-      const SampleOutcome out = run_sample(scene, id, cb);
+      SampleOutcome out;
+      try {
+        out = run_sample(scene, id, cb);
+      } catch (const Interrupted& e) {
+        fmt::print(stderr, "cohdem: {}\n", e.what());
+        stopped_by = e.signal();
+        return;
+      }
       if (stages_run > 0) {
         double total = out.preparation_seconds + out.program_seconds + out.output_seconds;
         std::string observers;
@@ -202,9 +230,22 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
         any_failed = true;
         fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       }
-      done_before += dynamic_stages(id.type, plans.at(id.type).size());
+      counted[k] = dynamic_stages(id.type, plans.at(id.type).size());  // a stopped sample has no more to do
+      count_done();
       if (summary) write_campaign_summary(scene, campaign_rows(scene));
+    };
+    for (size_t first = 0; first < indices.size() && stopped_by == 0; first += size_t(batch)) {
+      const size_t last = std::min(indices.size(), first + size_t(batch));
+      if (last - first == 1) {
+        run_one(indices[first], nullptr);
+        continue;
+      }
+      Lockstep lockstep;
+      std::vector<std::function<void()>> jobs;
+      for (size_t q = first; q < last; ++q) jobs.push_back([&, q] { run_one(indices[q], &lockstep); });
+      lockstep.run(jobs);
     }
+    if (stopped_by != 0) return stopped_by == SIGTERM ? kExitTerminated : kExitInterrupted;
     return any_failed ? kExitNotEquilibrated : kExitSuccess;
   } catch (const NumericalFailure& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
@@ -219,35 +260,55 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
 }
 
 // How this process runs its share of the campaign: in itself on `threads` threads (jobs = 1),
-// or in `jobs` worker processes of `threads` threads each.
+// `batch` samples stepped together, or in `jobs` worker processes of `threads` threads each, one
+// sample each at a time.
 struct Layout {
-  int jobs = 1, threads = 0;
-  bool capped = false;  // fewer threads than free cores: the sample is too small for more
+  int jobs = 1, threads = 0, batch = 1;
+  bool capped = false;  // fewer threads than free cores: the samples are too small for more
 };
 
-// At most one thread per this many disks of a sample, unless the user chose the thread count.
-// A kernel launch's fork-join is a fixed cost: at N = 1400 the relaxations run 1.2-1.4 times
-// faster on 1 thread than on 2 (the aggregation 1.25 times slower), the default scene as fast;
-// at N = 2800 the aggregation runs 1.26 times faster on 2 (docs/PERFORMANCE.md, "Threads per
-// sample").
+// At most one thread per this many disks stepped together, unless the user chose the thread
+// count. A kernel launch's fork-join is a fixed cost: at N = 1400 the relaxations run 1.2-1.4
+// times faster on 1 thread than on 2 (the aggregation 1.25 times slower), the default scene as
+// fast; at N = 2800 the aggregation runs 1.26 times faster on 2 (docs/PERFORMANCE.md, "Threads
+// per sample").
 constexpr int kDisksPerThread = 1000;
 
-// --jobs and --threads as given; what is left open fills the cores this process may use (the
-// idle ones, or under MPI its share of the node's) with one sample per core first, then with
-// threads up to one per kDisksPerThread disks.
+// Samples stepped together by default: on a GPU, as many as a launch takes (a sample of N = 1400
+// alone leaves most of the device idle); on CPU cores one, since worker processes use the cores
+// better there (docs/PERFORMANCE.md, "Batched samples").
+int default_batch(int samples) {
+#if defined(KOKKOS_ENABLE_CUDA)
+  return std::clamp(samples, 1, kMaxBatch);
+#else
+  (void)samples;
+  return 1;
+#endif
+}
+
+// --jobs, --batch and --threads as given; what is left open fills the cores this process may use
+// (the idle ones, or under MPI its share of the node's): a batch runs in this process on all of
+// them; otherwise one sample per core first, then threads up to one per kDisksPerThread disks.
 Layout choose_layout(const RunOptions& o, const GlobalOptions& global, const Ensemble& ensemble, int samples,
                      int disks) {
   const int cores = ensemble.mpi ? std::max(1, usable_cores() / ensemble.ranks_on_node) : idle_cores_noted();
   const int given = threads_given(global) ? cpu_threads(global) : 0;
   Layout l;
-  l.jobs = std::clamp(o.jobs > 0 ? o.jobs : cores / std::max(1, given), 1, samples);
-  l.threads = given > 0 ? given : std::clamp(cores / l.jobs, 1, std::max(1, disks / kDisksPerThread));
+  l.batch = std::min(samples, o.batch > 0 ? o.batch : (o.jobs > 1 ? 1 : default_batch(samples)));
+  if (l.batch > 1) {
+    l.jobs = 1;
+  } else {
+    l.jobs = std::clamp(o.jobs > 0 ? o.jobs : cores / std::max(1, given), 1, samples);
+  }
+  const int stepped = disks * l.batch;
+  l.threads = given > 0 ? given : std::clamp(cores / l.jobs, 1, std::max(1, stepped / kDisksPerThread));
   l.capped = given == 0 && l.threads < cores / l.jobs;
   return l;
 }
 
 int run_command(const RunOptions& options, const GlobalOptions& global, const Ensemble& ensemble,
                 const std::string& self) {
+  catch_stop_signals();
   Scene scene;
   try {
     scene = load_scene(options.scene_path);
@@ -265,11 +326,18 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
     }
     // Whole lines, so that the workers' lines do not cut into each other's.
     std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
-    return with_kokkos(global, [&] { return run_here(scene, samples, {options.sample_index}, true, false); });
+    return with_kokkos(global, [&] { return run_here(scene, samples, {options.sample_index}, true, false, 1); });
   }
   // This rank's share: the samples k, k + K, ... (ensemble.hpp).
   std::vector<int> mine;
   for (int k = ensemble.rank; k < int(samples.size()); k += ensemble.size) mine.push_back(k);
+  if (options.batch > 1 && options.jobs > 1) {
+    fmt::print(stderr,
+               "cohdem: --jobs {} and --batch {}: choose one: samples in worker processes (--jobs), or stepped "
+               "together in this process (--batch)\n",
+               options.jobs, options.batch);
+    return kExitBadInput;
+  }
   const Layout layout = choose_layout(options, global, ensemble, std::max<int>(1, mine.size()), scene.sample.n);
   const bool lead = ensemble.rank == 0;
   if (lead) {
@@ -279,20 +347,28 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
       fmt::print("  processes: {}{} worker processes of {} thread(s), one sample each at a time\n", ranks, layout.jobs,
                  layout.threads);
     else
-      fmt::print("  processes: {}{} thread(s), one sample at a time{}\n", ranks, layout.threads,
-                 layout.capped ? fmt::format(" (N = {}: at most one thread per {} disks; --threads "
+      fmt::print("  processes: {}{} thread(s), {}{}\n", ranks, layout.threads,
+                 layout.batch > 1 ? fmt::format("{} samples stepped together", layout.batch) : "one sample at a time",
+                 layout.capped ? fmt::format(" (N = {}: at most one thread per {} disks stepped together; --threads "
                                              "chooses)",
                                              scene.sample.n, kDisksPerThread)
                                : "");
   }
   if (options.check_only) return kExitSuccess;
   std::fflush(stdout);
+  // One writer per output folder (output_lock.hpp): rank 0 holds the lock for the ensemble, and
+  // every rank stops when it could not be taken.
+  OutputLock lock;
+  const std::string held = lead ? lock.acquire(scene.output.directory) : "";
+  if (!held.empty()) fmt::print(stderr, "cohdem: {}\n", held);
+  const int lock_status = ensemble_worst_exit(ensemble, held.empty() ? kExitSuccess : kExitBadInput);
+  if (lock_status != kExitSuccess) return lock_status;
 
   int status = kExitSuccess;
   if (layout.jobs == 1) {
     GlobalOptions here = global;
     here.threads = layout.threads;
-    status = with_kokkos(here, [&] { return run_here(scene, samples, mine, false, lead); });
+    status = with_kokkos(here, [&] { return run_here(scene, samples, mine, false, lead, layout.batch); });
   } else {
     try {
       WorkerPlan plan{self, {"run", options.scene_path, "-o", scene.output.directory}, layout.threads, layout.jobs};
@@ -350,6 +426,11 @@ Subcommand add_run_command(CLI::App& app, const GlobalOptions& global, const Ens
                   "samples run at once, each in its own process (default: one per idle core, up to the samples; "
                   "under MPI, per rank)")
       ->check(whole_in(1, kMaxThreads));
+  cmd->add_option("--batch", o->batch,
+                  fmt::format("samples stepped together in this process, their kernels in shared launches (default: "
+                              "1 on CPU cores, up to {} on a GPU)",
+                              kMaxBatch))
+      ->check(whole_in(1, 1 << 20));
   // A worker process of a campaign: not for users (no help line).
   cmd->add_option("--sample-index", o->sample_index)->check(whole_index())->group("");
   return {cmd, [o, &global, &ensemble, self] { return run_command(*o, global, ensemble, self); }};

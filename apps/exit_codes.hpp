@@ -18,11 +18,19 @@ constexpr int kExitUnstableState = 3;
 // `cohdem run`: a NaN or an infinity in the dynamics (host/state/finite_watchdog.hpp).
 constexpr int kExitNumericalFailure = 4;
 
+// `cohdem run` stopped by SIGINT or SIGTERM between two steps (128 + the signal, as a shell
+// reports a process the signal killed); the run files keep every state saved before.
+constexpr int kExitInterrupted = 130;  // SIGINT
+constexpr int kExitTerminated = 143;   // SIGTERM
+
 // The status of several processes (a campaign's workers or ranks) is the worst of theirs: a bad
-// input first (nothing of it can run), then a numerical failure, an error, a missed goal.
-constexpr int kExitOrder[] = {kExitSuccess, kExitNotEquilibrated, kExitFailure, kExitNumericalFailure, kExitBadInput};
+// input first (nothing of it can run), then a stop asked for, a numerical failure, an error, a
+// missed goal.
+constexpr int kExitOrder[] = {kExitSuccess,    kExitNotEquilibrated, kExitFailure, kExitNumericalFailure,
+                              kExitTerminated, kExitInterrupted,     kExitBadInput};
+constexpr int kExitKinds = sizeof(kExitOrder) / sizeof(kExitOrder[0]);
 constexpr int exit_severity(int status) {
-  for (int k = 0; k < 5; ++k)
+  for (int k = 0; k < kExitKinds; ++k)
     if (kExitOrder[k] == status) return k;
   return 2;  // a status of no meaning here (a crashed or unstartable process): an error
 }

@@ -16,6 +16,13 @@ struct ContactParams {
   double zeta = 0.8;    // damping ratio of the normal dashpot, from e_N
   double zeta_t = 0.0;  // damping ratio of the optional tangential dashpot (0: the model's law)
   double zeta_r = 0.0;  // damping ratio of the optional rolling dashpot (0: the model's law)
+
+  // Samples whose laws are equal share the pair kernel's launches (dem_core.hpp).
+  bool operator==(const ContactParams& o) const {
+    return k_n == o.k_n && k_t == o.k_t && k_r == o.k_r && mu == o.mu && mu_r == o.mu_r && f0 == o.f0 && d0 == o.d0 &&
+           zeta == o.zeta && zeta_t == o.zeta_t && zeta_r == o.zeta_r;
+  }
+  bool operator!=(const ContactParams& o) const { return !(*this == o); }
 };
 
 // Contact state bits stored per pair.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "batched_launch.hpp"
 #include "integrator.hpp"
 #include "pair_forces.hpp"
 
@@ -40,29 +41,64 @@ void DemCore::ensure_partials() {
 
 StepTotals DemCore::evaluate(const PeriodicCell& cell, double increment_dt) {
   pack_kinematics(particles_);
-  return forces_and_kick(increment_dt, cell, cell, 0.0, /*kick=*/false);
-}
-
-StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell& after) {
-  ensure_partials();
-  double max_displacement = 0.0;
-  if (list_valid_) {
-    kick_and_drift(particles_, dt, mid, after, neighbors_.reference_position(), local_damping_, particle_partials_);
-    max_displacement = std::sqrt(combine_partials(particle_partials_, kParticleIsMax)[kMaxDisplacement2]);
-  } else {
-    Vec2View s_now("s_now", particles_.size());
-    Kokkos::deep_copy(s_now, particles_.reduced_position());
-    kick_and_drift(particles_, dt, mid, after, s_now, local_damping_, particle_partials_);
-  }
-  const StepTotals totals = forces_and_kick(dt, after, mid, max_displacement, /*kick=*/true);
-  if (local_damping_ > 0.0 && totals.mass > 0.0) {
-    remove_velocity(particles_, totals.momentum[0] / totals.mass, totals.momentum[1] / totals.mass);
-  }
+  StepTotals totals;
+  std::exception_ptr error;
+  forces_and_kick({ForceRequest{this, increment_dt, cell, cell, 0.0, &totals, &error}}, /*kick=*/false);
+  if (error) std::rethrow_exception(error);
   return totals;
 }
 
-StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid,
-                                    double max_displacement, bool kick) {
+StepTotals DemCore::step(double dt, const PeriodicCell& mid, const PeriodicCell& after) {
+  std::vector<StepRequest> one(1);
+  one[0].core = this;
+  one[0].dt = dt;
+  one[0].mid = mid;
+  one[0].after = after;
+  step_together(one);
+  if (one[0].error) std::rethrow_exception(one[0].error);
+  return one[0].totals;
+}
+
+void DemCore::step_together(std::vector<StepRequest>& requests) {
+  std::vector<KickAndDriftKernel> drifts;
+  std::vector<int> chunks;
+  for (const StepRequest& r : requests) {
+    DemCore& c = *r.core;
+    c.ensure_partials();
+    Vec2View s_ref = c.neighbors_.reference_position();
+    if (!c.list_valid_) {  // no list yet: the displacement is measured from here, and unused
+      s_ref = Vec2View("s_now", c.particles_.size());
+      Kokkos::deep_copy(s_ref, c.particles_.reduced_position());
+    }
+    drifts.push_back(
+        kick_and_drift_kernel(c.particles_, r.dt, r.mid, r.after, s_ref, c.local_damping_, c.particle_partials_));
+    chunks.push_back(chunk_count(c.particles_.size()));
+  }
+  launch_batched("cohdem::kick_and_drift", drifts, chunks);
+
+  std::vector<ForceRequest> forces;
+  for (StepRequest& r : requests) {
+    DemCore& c = *r.core;
+    const double max_displacement =
+        c.list_valid_ ? std::sqrt(combine_partials(c.particle_partials_, kParticleIsMax)[kMaxDisplacement2]) : 0.0;
+    forces.push_back({&c, r.dt, r.after, r.mid, max_displacement, &r.totals, &r.error});
+  }
+  forces_and_kick(forces, /*kick=*/true);
+
+  std::vector<RemoveVelocityKernel> removals;
+  chunks.clear();
+  for (const StepRequest& r : requests) {
+    const DemCore& c = *r.core;
+    if (!r.error && c.local_damping_ > 0.0 && r.totals.mass > 0.0) {
+      removals.push_back(remove_velocity_kernel(c.particles_, r.totals.momentum[0] / r.totals.mass,
+                                                r.totals.momentum[1] / r.totals.mass));
+      chunks.push_back(chunk_count(c.particles_.size()));
+    }
+  }
+  if (!removals.empty()) launch_batched("cohdem::remove_drift", removals, chunks);
+}
+
+void DemCore::rebuild_if_needed(double max_displacement, const PeriodicCell& cell) {
   if (!list_valid_ || neighbors_.needs_rebuild(max_displacement, cell)) {
     Contacts rebuilt;
     neighbors_.build(particles_, cell, contacts_, rebuilt);
@@ -71,13 +107,49 @@ StepTotals DemCore::forces_and_kick(double dt, const PeriodicCell& cell, const P
     list_valid_ = true;
   }
   ensure_partials();
-  // Positions at the end of the step; strain rates of the step for the affine relative velocity.
-  PeriodicCell at_end = cell;
-  at_end.strain_rate[0] = mid.strain_rate[0];
-  at_end.strain_rate[1] = mid.strain_rate[1];
-  compute_pair_forces(params_, particles_, contacts_, at_end, dt, pair_partials_, pair_loop_);
-  gather_and_kick(particles_, contacts_, kick ? dt : 0.0, mid, local_damping_, particle_partials_);
+}
 
+void DemCore::forces_and_kick(const std::vector<ForceRequest>& all, bool kick) {
+  std::vector<ForceRequest> requests;  // those whose list could be built
+  for (const ForceRequest& r : all) {
+    try {
+      r.core->rebuild_if_needed(r.max_displacement, r.cell);
+      requests.push_back(r);
+    } catch (...) {
+      *r.error = std::current_exception();
+    }
+  }
+  // One pair launch per contact law and pair loop among the samples.
+  std::vector<bool> launched(requests.size(), false);
+  for (size_t first = 0; first < requests.size(); ++first) {
+    if (launched[first]) continue;
+    const DemCore& lead = *requests[first].core;
+    std::vector<PairJob> jobs;
+    for (size_t k = first; k < requests.size(); ++k) {
+      DemCore& c = *requests[k].core;
+      if (launched[k] || c.params_ != lead.params_ || c.pair_loop_ != lead.pair_loop_) continue;
+      launched[k] = true;
+      // Positions at the end of the step; strain rates of the step for the affine relative velocity.
+      PeriodicCell at_end = requests[k].cell;
+      at_end.strain_rate[0] = requests[k].mid.strain_rate[0];
+      at_end.strain_rate[1] = requests[k].mid.strain_rate[1];
+      jobs.push_back(PairJob{&c.particles_, &c.contacts_, at_end, requests[k].dt, c.pair_partials_});
+    }
+    compute_pair_forces(lead.params_, jobs, lead.pair_loop_);
+  }
+  std::vector<GatherAndKickKernel> gathers;
+  std::vector<int> chunks;
+  for (const ForceRequest& r : requests) {
+    DemCore& c = *r.core;
+    gathers.push_back(gather_and_kick_kernel(c.particles_, c.contacts_, kick ? r.dt : 0.0, r.mid, c.local_damping_,
+                                             c.particle_partials_));
+    chunks.push_back(chunk_count(c.particles_.size()));
+  }
+  launch_batched("cohdem::gather_and_kick", gathers, chunks);
+  for (const ForceRequest& r : requests) *r.totals = r.core->read_totals();
+}
+
+StepTotals DemCore::read_totals() const {
   StepTotals t;
   if (contacts_.size() > 0) {
     const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);

@@ -1,6 +1,9 @@
 #pragma once
 // The particle system as the kernels see it: disks, pair list with history, neighbor search and
 // the step kernels. The cell's motion is decided by the caller (host/), passed in by value.
+#include <exception>
+#include <vector>
+
 #include "chunk_sums.hpp"
 #include "contact_law.hpp"
 #include "neighbor_list.hpp"
@@ -19,6 +22,20 @@ struct StepTotals {
   double momentum[2] = {0.0, 0.0}, mass = 0.0;  // after the kick, relative to the affine flow
   int interacting = 0;                          // pairs with h < D0 (contacts and distant attractions)
   int touching = 0;                             // contacts, h < 0
+};
+
+class DemCore;
+
+// One sample's step in a batch (DemCore::step_together): the arguments of DemCore::step, and the
+// totals it returns.
+struct StepRequest {
+  DemCore* core = nullptr;
+  double dt = 0.0;
+  PeriodicCell mid, after;
+  StepTotals totals;
+  // Set when this sample's step failed (a neighbor rebuild in a cell too small: CellTooSmall);
+  // the others of the batch go on. Its state is then that of a step cut short.
+  std::exception_ptr error;
 };
 
 class DemCore {
@@ -51,12 +68,28 @@ class DemCore {
   // the cell, `after` its lengths at the end of the step.
   StepTotals step(double dt, const PeriodicCell& mid, const PeriodicCell& after);
 
+  // step() of several samples at once, their kernels in shared launches (batched_launch.hpp):
+  // each sample's state and totals are bitwise those of its own step(), whatever the batch (a
+  // neighbor rebuild is still one sample's own). step() is the batch of one.
+  static void step_together(std::vector<StepRequest>& requests);
+
   // The balance of the static forces at the last evaluation (static_balance.hpp).
   StaticBalance static_balance() const { return cohdem::static_balance(particles_, contacts_); }
 
  private:
-  StepTotals forces_and_kick(double dt, const PeriodicCell& cell, const PeriodicCell& mid, double max_displacement,
-                             bool kick);
+  // The forces at the end of the step (cell `cell`, strain rates of `mid`) and, with `kick`, the
+  // second half-kick, of each sample of a batch.
+  struct ForceRequest {
+    DemCore* core;
+    double dt;
+    PeriodicCell cell, mid;
+    double max_displacement;
+    StepTotals* totals;
+    std::exception_ptr* error;
+  };
+  static void forces_and_kick(const std::vector<ForceRequest>& requests, bool kick);
+  void rebuild_if_needed(double max_displacement, const PeriodicCell& cell);
+  StepTotals read_totals() const;
   void ensure_partials();
 
   ContactParams params_;

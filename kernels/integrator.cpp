@@ -1,150 +1,59 @@
 #include "integrator.hpp"
 
+#include "batched_launch.hpp"
+
 namespace cohdem {
-namespace {
 
-template <bool Damped>
-void kick_and_drift_with(const Particles& particles, double dt, const PeriodicCell& mid, const PeriodicCell& after,
-                         Vec2View s_ref, double lambda, PartialsView partials) {
-  using C = KinematicsColumn;
-  const int n = particles.size();
-  Vec2View s = particles.reduced_position(), v = particles.velocity(), f = particles.force();
-  ScalarView theta = particles.rotation(), omega = particles.angular_velocity();
-  ScalarView m = particles.mass(), inertia = particles.inertia(), torque = particles.torque();
-  const KinematicsView kin = particles.kinematics();
-  const double half = 0.5 * dt;
-  const PeriodicCell c = mid, end = after;
-  const double dt_over_l[2] = {dt / mid.length[0], dt / mid.length[1]};
-  Kokkos::parallel_for(
-      "cohdem::kick_and_drift", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
-        double max_d2 = 0.0;
-        const int stop = dm::min(n, (chunk + 1) * kChunk);
-        for (int k = chunk * kChunk; k < stop; ++k) {
-          const double inv_m = 1.0 / m(k);
-          for (int a = 0; a < 2; ++a) {
-            const double acc = kick_force<Damped>(f(k, a), v(k, a), lambda) * inv_m - c.strain_rate[a] * v(k, a);
-            const double vh = v(k, a) + half * acc;
-            v(k, a) = vh;
-            const double sa = fold_reduced(s(k, a) + vh * dt_over_l[a]);
-            s(k, a) = sa;
-            kin(k, C::kSx + a) = sa;
-            kin(k, C::kVx + a) = vh;
-            kin(k, C::kPredictedVx + a) = vh + half * acc;
-          }
-          const double wh = omega(k) + half * kick_force<Damped>(torque(k), omega(k), lambda) / inertia(k);
-          omega(k) = wh;
-          theta(k) += dt * wh;
-          kin(k, C::kOmega) = wh;
-          const double dx = end.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
-          const double dy = end.length[1] * PeriodicCell::wrap_reduced(s(k, 1) - s_ref(k, 1));
-          max_d2 = dm::max(max_d2, dx * dx + dy * dy);
-        }
-        partials(chunk, kMaxDisplacement2) = max_d2;
-      });
+KickAndDriftKernel kick_and_drift_kernel(const Particles& particles, double dt, const PeriodicCell& mid,
+                                         const PeriodicCell& after, Vec2View s_ref, double lambda,
+                                         PartialsView partials) {
+  KickAndDriftKernel k;
+  k.set_step(particles, dt, lambda);
+  k.mid = mid;
+  k.after = after;
+  k.s = particles.reduced_position();
+  k.s_ref = s_ref;
+  k.theta = particles.rotation();
+  k.kin = particles.kinematics();
+  k.partials = partials;
+  return k;
 }
 
-template <bool Damped>
-void gather_and_kick_with(const Particles& particles, const Contacts& contacts, double dt, const PeriodicCell& mid,
-                          double lambda, PartialsView partials) {
-  const int n = particles.size();
-  Vec2View v = particles.velocity(), f = particles.force();
-  ScalarView omega = particles.angular_velocity(), torque = particles.torque();
-  ScalarView m = particles.mass(), inertia = particles.inertia();
-  IndexView first_off = contacts.first_offset(), second_off = contacts.second_offset();
-  IndexView second_pairs = contacts.second_pairs();
-  Vec2View fp = contacts.pair_force(), rp = contacts.separation();
-  ScalarView ti = contacts.torque_on_first(), tj = contacts.torque_on_second();
-  StateView state = contacts.state();
-  const double half = 0.5 * dt;
-  const PeriodicCell c = mid;
-  Kokkos::parallel_for(
-      "cohdem::gather_and_kick", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(n)), KOKKOS_LAMBDA(int chunk) {
-        double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0, px = 0.0, py = 0.0, mass = 0.0;
-        double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
-        const int stop = dm::min(n, (chunk + 1) * kChunk);
-        for (int k = chunk * kChunk; k < stop; ++k) {
-          double fx = 0.0, fy = 0.0, t = 0.0;
-          int interacting = 0;
-          for (int q = second_off(k); q < second_off(k + 1); ++q) {  // k is j: force on j
-            const int p = second_pairs(q);
-            fx += fp(p, 0);
-            fy += fp(p, 1);
-            t += tj(p);
-            interacting |= state(p);
-          }
-          for (int p = first_off(k); p < first_off(k + 1); ++p) {  // k is i: reaction
-            fx -= fp(p, 0);
-            fy -= fp(p, 1);
-            t += ti(p);
-            interacting |= state(p);
-            wxx += fp(p, 0) * rp(p, 0);  // each pair's virial counted once, at its first disk
-            wxy += fp(p, 0) * rp(p, 1);
-            wyx += fp(p, 1) * rp(p, 0);
-            wyy += fp(p, 1) * rp(p, 1);
-          }
-          f(k, 0) = fx;
-          f(k, 1) = fy;
-          torque(k) = t;
-          const double inv_m = 1.0 / m(k);
-          const double vx =
-              v(k, 0) + half * (kick_force<Damped>(fx, v(k, 0), lambda) * inv_m - c.strain_rate[0] * v(k, 0));
-          const double vy =
-              v(k, 1) + half * (kick_force<Damped>(fy, v(k, 1), lambda) * inv_m - c.strain_rate[1] * v(k, 1));
-          const double w = omega(k) + half * kick_force<Damped>(t, omega(k), lambda) / inertia(k);
-          v(k, 0) = vx;
-          v(k, 1) = vy;
-          omega(k) = w;
-          ke_t += 0.5 * m(k) * (vx * vx + vy * vy);
-          px += m(k) * vx;
-          py += m(k) * vy;
-          mass += m(k);
-          ke_r += 0.5 * inertia(k) * w * w;
-          if (!interacting) free_r += 0.5 * inertia(k) * w * w;
-          max_f2 = dm::max(max_f2, fx * fx + fy * fy);
-          max_t = dm::max(max_t, dm::abs(t));
-        }
-        partials(chunk, kKineticTranslation) = ke_t;
-        partials(chunk, kKineticRotation) = ke_r;
-        partials(chunk, kFreeRotation) = free_r;
-        partials(chunk, kVirialXX) = wxx;
-        partials(chunk, kVirialXY) = wxy;
-        partials(chunk, kVirialYX) = wyx;
-        partials(chunk, kVirialYY) = wyy;
-        partials(chunk, kMaxForce2) = max_f2;
-        partials(chunk, kMaxTorque) = max_t;
-        partials(chunk, kMomentumX) = px;
-        partials(chunk, kMomentumY) = py;
-        partials(chunk, kMass) = mass;
-      });
+GatherAndKickKernel gather_and_kick_kernel(const Particles& particles, const Contacts& contacts, double dt,
+                                           const PeriodicCell& mid, double lambda, PartialsView partials) {
+  GatherAndKickKernel k;
+  k.set_step(particles, dt, lambda);
+  k.mid = mid;
+  k.fp = contacts.pair_force();
+  k.rp = contacts.separation();
+  k.ti = contacts.torque_on_first();
+  k.tj = contacts.torque_on_second();
+  k.first_off = contacts.first_offset();
+  k.second_off = contacts.second_offset();
+  k.second_pairs = contacts.second_pairs();
+  k.state = contacts.state();
+  k.partials = partials;
+  return k;
 }
 
-}  // namespace
+RemoveVelocityKernel remove_velocity_kernel(const Particles& particles, double ux, double uy) {
+  return RemoveVelocityKernel{particles.size(), ux, uy, particles.velocity()};
+}
 
 void remove_velocity(const Particles& particles, double ux, double uy) {
-  Vec2View v = particles.velocity();
-  Kokkos::parallel_for(
-      "cohdem::remove_drift", Kokkos::RangePolicy<ExecSpace>(0, particles.size()), KOKKOS_LAMBDA(int k) {
-        v(k, 0) -= ux;
-        v(k, 1) -= uy;
-      });
+  launch_chunks("cohdem::remove_drift", remove_velocity_kernel(particles, ux, uy), chunk_count(particles.size()));
 }
 
 void kick_and_drift(const Particles& particles, double dt, const PeriodicCell& mid, const PeriodicCell& after,
                     Vec2View s_ref, double lambda, PartialsView partials) {
-  if (lambda > 0.0) {
-    kick_and_drift_with<true>(particles, dt, mid, after, s_ref, lambda, partials);
-  } else {
-    kick_and_drift_with<false>(particles, dt, mid, after, s_ref, lambda, partials);
-  }
+  launch_chunks("cohdem::kick_and_drift", kick_and_drift_kernel(particles, dt, mid, after, s_ref, lambda, partials),
+                chunk_count(particles.size()));
 }
 
 void gather_and_kick(const Particles& particles, const Contacts& contacts, double dt, const PeriodicCell& mid,
                      double lambda, PartialsView partials) {
-  if (lambda > 0.0) {
-    gather_and_kick_with<true>(particles, contacts, dt, mid, lambda, partials);
-  } else {
-    gather_and_kick_with<false>(particles, contacts, dt, mid, lambda, partials);
-  }
+  launch_chunks("cohdem::gather_and_kick", gather_and_kick_kernel(particles, contacts, dt, mid, lambda, partials),
+                chunk_count(particles.size()));
 }
 
 }  // namespace cohdem

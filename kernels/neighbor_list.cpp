@@ -158,7 +158,11 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell, c
       throw CellTooSmall(msg.str());
     }
   }
-  const BinGrid grid{std::max(1, int(cell.length[0] / cutoff)), std::max(1, int(cell.length[1] / cutoff))};
+  // Bins at least a cutoff wide, and at most 2 sqrt(N) + 3 along a side: a dilute sample would
+  // otherwise allocate a bin for every empty patch of its cell (the list is the same either way).
+  const double most = 2.0 * std::sqrt(double(n)) + 3.0;
+  const BinGrid grid{std::max(1, int(std::min(cell.length[0] / cutoff, most))),
+                     std::max(1, int(std::min(cell.length[1] / cutoff, most)))};
   const int n_bins = grid.nx * grid.ny;
 
   Vec2View s = particles.reduced_position();

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "batched_launch.hpp"
 #include "features.hpp"
 #include "pair_lanes.hpp"
 
@@ -17,36 +18,47 @@ bool pair_lanes_available() {
 
 void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
                          const PeriodicCell& cell, double dt, PartialsView pair_partials, PairLoop loop) {
+  compute_pair_forces(params, {PairJob{&particles, &contacts, cell, dt, pair_partials}}, loop);
+}
+
+void compute_pair_forces(const ContactParams& params, const std::vector<PairJob>& jobs, PairLoop loop) {
   const bool lanes = loop == PairLoop::kBest && pair_lanes_available();
-  // The lane loop addresses rows through raw pointers: they must be unpadded.
-  if (lanes && (particles.kinematics().stride(0) != KinematicsColumn::kCount || contacts.pair_force().stride(0) != 2 ||
-                contacts.separation().stride(0) != 2)) {
-    throw std::logic_error("compute_pair_forces: padded kinematics or pair rows");
+  for (const PairJob& job : jobs) {
+    // The lane loop addresses rows through raw pointers: they must be unpadded.
+    if (lanes && (job.particles->kinematics().stride(0) != KinematicsColumn::kCount ||
+                  job.contacts->pair_force().stride(0) != 2 || job.contacts->separation().stride(0) != 2)) {
+      throw std::logic_error("compute_pair_forces: padded kinematics or pair rows");
+    }
   }
   with_contact_law(params, [&](auto law) {
     using Law = decltype(law);
-    const PairForceKernel<Law> kernel{law,
-                                      cell,
-                                      dt,
-                                      particles.kinematics(),
-                                      contacts.first_index(),
-                                      contacts.second_index(),
-                                      contacts.tangential_force(),
-                                      contacts.rolling_moment(),
-                                      contacts.normal_force(),
-                                      contacts.torque_on_first(),
-                                      contacts.torque_on_second(),
-                                      contacts.dashpot(),
-                                      contacts.tangential_dashpot(),
-                                      contacts.rolling_dashpot(),
-                                      contacts.pair_force(),
-                                      contacts.separation(),
-                                      contacts.state(),
-                                      pair_partials,
-                                      contacts.size(),
-                                      lanes};
-    Kokkos::parallel_for("cohdem::pair_forces", Kokkos::RangePolicy<ExecSpace>(0, chunk_count(contacts.size())),
-                         kernel);
+    std::vector<PairForceKernel<Law>> kernels;
+    std::vector<int> chunks;
+    for (const PairJob& job : jobs) {
+      const Contacts& c = *job.contacts;
+      kernels.push_back(PairForceKernel<Law>{law,
+                                             job.cell,
+                                             job.dt,
+                                             job.particles->kinematics(),
+                                             c.first_index(),
+                                             c.second_index(),
+                                             c.tangential_force(),
+                                             c.rolling_moment(),
+                                             c.normal_force(),
+                                             c.torque_on_first(),
+                                             c.torque_on_second(),
+                                             c.dashpot(),
+                                             c.tangential_dashpot(),
+                                             c.rolling_dashpot(),
+                                             c.pair_force(),
+                                             c.separation(),
+                                             c.state(),
+                                             job.pair_partials,
+                                             c.size(),
+                                             lanes});
+      chunks.push_back(chunk_count(c.size()));
+    }
+    launch_batched("cohdem::pair_forces", kernels, chunks);
   });
 }
 

@@ -6,6 +6,8 @@
 #include "pair_response.hpp"
 #include "particles.hpp"
 
+#include <vector>
+
 namespace cohdem {
 
 // Which loop evaluates the pairs: eight at a time in AVX-512 lanes where the build has them
@@ -21,6 +23,20 @@ bool pair_lanes_available();
 // the step); dt = 0 evaluates without updating the history.
 void compute_pair_forces(const ContactParams& params, const Particles& particles, Contacts& contacts,
                          const PeriodicCell& cell, double dt, PartialsView pair_partials,
+                         PairLoop loop = PairLoop::kBest);
+
+// One sample's share of a batched evaluation: its disks, pairs, cell, step and chunk partials.
+struct PairJob {
+  const Particles* particles;
+  Contacts* contacts;
+  PeriodicCell cell;
+  double dt;
+  PartialsView pair_partials;
+};
+
+// compute_pair_forces for several samples of the same contact law in one launch per kMaxBatch
+// samples (batched_launch.hpp): each sample's pairs evaluated exactly as alone.
+void compute_pair_forces(const ContactParams& params, const std::vector<PairJob>& jobs,
                          PairLoop loop = PairLoop::kBest);
 
 // Fills the per-pair constants (dashpot coefficients) after a neighbor build.

@@ -57,6 +57,7 @@ cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_io cohdem::h
 cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_io cohdem::hdf5)
 # Host-layer tests.
 cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_protocol)
+cohdem_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS cohdem_protocol)
 cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
 cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_dynamics)
 cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_protocol)
@@ -75,6 +76,19 @@ add_test(NAME campaign_processes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_pr
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(campaign_processes PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2
                      SKIP_RETURN_CODE 77 TIMEOUT 600)
+# A GPU build against a CPU build on one short scene (skipped, exit 77, in a CPU build, without a
+# GPU, or without COHDEM_CPU_REFERENCE; scripts/gpu_check.sh runs it).
+set(COHDEM_CPU_REFERENCE "" CACHE FILEPATH "the cohdem of a CPU build, for the GPU build's backends_agree test")
+add_test(NAME backends_agree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/backends_agree.sh $<TARGET_FILE:cohdem>
+         ${PROJECT_SOURCE_DIR} $<IF:$<BOOL:${COHDEM_CUDA}>,cuda,cpu> "${COHDEM_CPU_REFERENCE}")
+set_tests_properties(backends_agree PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 PROCESSORS 2
+                     ENVIRONMENT "OMP_PROC_BIND=false")
+# One writer per output folder; SIGINT and SIGTERM stop a run cleanly, and it resumes.
+foreach(mode lock signals)
+  add_test(NAME stop_and_lock_${mode} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stop_and_lock.sh $<TARGET_FILE:cohdem>
+           ${PROJECT_SOURCE_DIR} ${mode})
+  set_tests_properties(stop_and_lock_${mode} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2 TIMEOUT 400)
+endforeach()
 add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
 set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# A campaign of 4 samples (N = 200, cohesionless) run three ways: in this process one sample at a
-# time (the reference), in 2 worker processes (`--jobs 2`), and over 2 MPI ranks; each sample's
-# states must be bitwise the reference's, and so must the campaign summary. Then the MPI run is
+# A campaign of 4 samples (N = 200, cohesionless) run five ways: in this process one sample at a
+# time (the reference), stepped together in batches of 3 then 1 on 2 threads and of 4 on 1
+# thread (`--batch`), in 2 worker processes (`--jobs 2`), and over 2 MPI ranks batching their
+# share; each sample's states must be bitwise the reference's, and so must the campaign summary. Then the MPI run is
 # killed while its ranks work (one rank by SIGKILL: mpirun ends the others) and run again: it
 # resumes and ends with the same states. Without mpirun or an MPI build, the MPI part is
 # skipped with a message (exit 77 after the rest passed).
@@ -32,6 +33,21 @@ scene ref > ref.toml
 "$cohdem" --threads 1 run ref.toml --jobs 1 > ref.log 2>&1 || { cat ref.log; echo "FAIL: reference run"; exit 1; }
 grep -q 'processes: 1 thread(s), one sample at a time' ref.log || { cat ref.log; echo "FAIL: --jobs 1 layout"; exit 1; }
 
+scene batch3 > batch3.toml
+"$cohdem" --threads 2 run batch3.toml --batch 3 > batch3.log 2>&1 || { cat batch3.log; echo "FAIL: --batch 3 run"; exit 1; }
+grep -q 'processes: 2 thread(s), 3 samples stepped together' batch3.log ||
+  { cat batch3.log; echo "FAIL: --batch 3 layout"; exit 1; }
+same_as_reference batch3 "--batch 3 on 2 threads"
+scene batch4 > batch4.toml
+"$cohdem" --threads 1 run batch4.toml --batch 4 > batch4.log 2>&1 || { cat batch4.log; echo "FAIL: --batch 4 run"; exit 1; }
+same_as_reference batch4 "--batch 4 on 1 thread"
+# Worker processes and a batch are two ways to use the cores: asking both is bad input.
+set +e
+"$cohdem" run batch4.toml --batch 2 --jobs 2 > bad.log 2>&1
+rc=$?
+set -e
+[ $rc = 2 ] && grep -q 'choose one' bad.log || { cat bad.log; echo "FAIL: --batch 2 --jobs 2 gave $rc"; exit 1; }
+
 scene jobs > jobs.toml
 "$cohdem" run jobs.toml --jobs 2 > jobs.log 2>&1 || { cat jobs.log; echo "FAIL: --jobs 2 run"; exit 1; }
 grep -q 'processes: 2 worker processes of 1 thread(s)' jobs.log || { cat jobs.log; echo "FAIL: --jobs 2 layout"; exit 1; }
@@ -51,10 +67,11 @@ fi
 mpi=(mpirun --oversubscribe -np 2)
 [ "$(id -u)" != 0 ] || mpi+=(--allow-run-as-root)
 scene mpi > mpi.toml
-"${mpi[@]}" "$cohdem" run mpi.toml > mpi.log 2>&1 || { cat mpi.log; echo "FAIL: mpirun -np 2"; exit 1; }
-grep -q 'processes: 2 MPI ranks' mpi.log || { cat mpi.log; echo "FAIL: the ranks did not form one ensemble"; exit 1; }
+"${mpi[@]}" "$cohdem" run mpi.toml --batch 2 > mpi.log 2>&1 || { cat mpi.log; echo "FAIL: mpirun -np 2"; exit 1; }
+grep -q 'processes: 2 MPI ranks, each .* 2 samples stepped together' mpi.log ||
+  { cat mpi.log; echo "FAIL: the ranks did not form one ensemble batching their share"; exit 1; }
 [ "$(grep -c '^scene ' mpi.log)" = 1 ] || { cat mpi.log; echo "FAIL: the plan printed by more than rank 0"; exit 1; }
-same_as_reference mpi "mpirun -np 2"
+same_as_reference mpi "mpirun -np 2 --batch 2"
 
 # Killed while the ranks work: one rank gets SIGKILL as soon as a sample has its first dynamic
 # state under way (its fluid state saved); mpirun then ends the other.

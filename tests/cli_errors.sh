@@ -35,6 +35,10 @@ refused "subcommand is required"
 # run
 refused scene run missing.toml
 refused --output run "$scene" -o not_a_folder --check
+refused --jobs run "$scene" --jobs 0 --check
+refused --batch run "$scene" --batch 0 --check
+refused --batch run "$scene" --batch x --check
+refused "choose one" run "$scene" --batch 2 --jobs 2 --check
 # info
 refused file info missing.h5
 refused run.h5 info run.h5  # exists, but is no run file: the message names it
@@ -76,6 +80,8 @@ refused --sizes bench --sizes 1234
 refused --states bench --states A,C
 refused --thread-counts bench --thread-counts 1,0
 refused --steps bench --steps 0
+refused --batch bench --batch 1,0
+refused --batch bench --batch 2000
 refused --repeats bench --repeats 101
 refused --local-damping bench --local-damping 1
 refused --local-damping bench --local-damping nan
@@ -91,7 +97,7 @@ grep -q bench help.log || { echo "FAIL: --help lists no subcommand"; failures=$(
 grep -q ' states: ' check.log || { cat check.log; echo "FAIL: run --check printed no plan"; failures=$((failures + 1)); }
 "$cohdem" --threads 1 bench --sizes 1400 --states A --thread-counts 1 --steps 10 > bench.log 2>&1 ||
   { cat bench.log; echo "FAIL: bench"; failures=$((failures + 1)); }
-[ "$(awk '$2 == 1400 && $5 > 0' bench.log | wc -l)" = 1 ] || { cat bench.log; echo "FAIL: bench measured no row"; failures=$((failures + 1)); }
+[ "$(awk '$2 == 1400 && $6 > 0' bench.log | wc -l)" = 1 ] || { cat bench.log; echo "FAIL: bench measured no row"; failures=$((failures + 1)); }
 
 [ $failures = 0 ] || { echo "cli errors: $failures failure(s)"; exit 1; }
 echo "cli errors: ok"

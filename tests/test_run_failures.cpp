@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -13,6 +14,7 @@
 
 #include "disk_setup.hpp"
 #include "host/io/run_file.hpp"
+#include "host/protocol/loading_program.hpp"
 #include "host/protocol/preparation.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/state/finite_watchdog.hpp"
@@ -210,6 +212,26 @@ TEST_F(RunFailures, CellShrunkBelowTheCutoffNamesN) {
                    "a larger sample.N", "nothing of this state was saved"});
   }
   EXPECT_EQ(RunFile::state_count(sample_file(small, SampleId{SampleType::type1, 1})), 1);
+}
+
+// A program at P* = 0 is that one relaxation (its steps once never ended: P0 10^(k/n) = 0).
+TEST(ExtremeInputs, ProgramAtZeroPressureIsOneState) {
+  const Scene s = scene_of("[sample]\nN = 100\n[program]\nP_star = 0\n");
+  const std::vector<Stage> plan = sample_plan(s, SampleType::type1);
+  ASSERT_EQ(plan.size(), 2u);  // the fluid, then the relaxation at P = 0
+  EXPECT_EQ(plan[1].kind, Stage::Kind::relax);
+  EXPECT_EQ(plan[1].pressure, 0.0);
+}
+
+// A very dilute fluid is prepared without a bin for every empty patch (once std::bad_alloc), and
+// its first forces evaluate.
+TEST(ExtremeInputs, DiluteFluidNeedsFewBins) {
+  const Scene s = scene_of("[sample]\nN = 200\nphi = 1e-9\n[program]\nP_star = 0.1\n");
+  const SystemState fluid = hard_disk_fluid(s.grains, s.sample.n, s.sample.phi, 1, 5);
+  EXPECT_GT(fluid.cell.length[0], 1e4);
+  EXPECT_LE(bins_per_side(fluid.cell.length[0], s.grains.d_max, s.sample.n), int(2 * std::sqrt(200.0) + 3));
+  Simulation sim(s, fluid, false);
+  EXPECT_EQ(sim.totals().interacting, 0);
 }
 
 }  // namespace

@@ -213,6 +213,16 @@ INSTANTIATE_TEST_SUITE_P(
     Scene, SceneRejects,
     ::testing::Values(
         BadInput{"SyntaxError", "[material]\nK_N = = 3\n" + P, {"syntax error", "line 2"}},
+        // Values whose plan or scales would not be finite (once a hang or a memory blow-up).
+        BadInput{"PressureOverflows",
+                 "[material]\nF0 = 0\n[sample]\ntype = \"cohesionless\"\n[program]\nP_over_KN = 1e308\n",
+                 {"program.P_over_KN = 1e+308 is out of range", "[0, 1e+295]"}},
+        BadInput{"StepsPerDecadeHuge",
+                 "[program]\nP_star = 0.01\nsteps_per_decade = 1000000000\n",
+                 {"program.steps_per_decade = 1000000000", "[1, 10000]"}},
+        BadInput{"ProgramOfTooManyStates",
+                 "[program]\nP_star = 1e-10\nP_star_max = 1e10\nsteps_per_decade = 10000\n",
+                 {"program.steps_per_decade = 10000", "makes 2e+05 states", "at most 100000"}},
         BadInput{"UnknownKey", "[material]\nfoo = 1\n" + P, {"unknown key 'material.foo'", "K_N"}},
         BadInput{"UnknownSubTable", "[material.foo]\n" + P, {"unknown key 'material.foo'"}},
         BadInput{"UnknownTable", "[materials]\nK_N = 1\n" + P, {"unknown table 'materials'"}},
@@ -261,7 +271,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ZeroV0", "[sample]\nV0_over_Vstar = 0\n" + P, {"sample.V0_over_Vstar = 0", "(0, inf)"}},
         BadInput{"TopBelowStart",
                  "[program]\nP_star = 0.1\nP_star_max = 0.01\n",
-                 {"program.P_star_max = 0.01", "[program.P_star = 0.1, inf)"}},
+                 {"program.P_star_max = 0.01", "[program.P_star = 0.1, 1e+300]"}},
         BadInput{"TopInAnotherUnit",
                  "[program]\nP_star = 0.1\nP_max = 1\n",
                  {"program.P_max does not match the unit of program.P_star"}},
@@ -293,7 +303,7 @@ INSTANTIATE_TEST_SUITE_P(
                  {"program.P_star and program.P are given", "exactly one"}},
         BadInput{
             "PStarWithoutAdhesion", "[material]\nF0 = 0\n" + P, {"program.P_star", "material.F0 > 0", "P_over_KN"}},
-        BadInput{"NegativePressure", "[program]\nP_over_KN = -1e-5\n", {"program.P_over_KN = -1e-05", "[0, inf)"}},
+        BadInput{"NegativePressure", "[program]\nP_over_KN = -1e-5\n", {"program.P_over_KN = -1e-05", "[0, 1e+295]"}},
         BadInput{"CohesionlessZeroPressure", "[material]\nF0 = 0\n[program]\nP = 0\n", {"cohesionless", "P > 0"}},
         BadInput{"ZeroMaxTime", P + "max_time = 0\n", {"program.max_time = 0", "(0, inf)"}},
         BadInput{

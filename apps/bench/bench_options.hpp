@@ -11,6 +11,7 @@ struct BenchOptions {
   std::vector<int> sizes{1400, 5600, 10976};
   std::vector<std::string> states{"A", "A-cohesive", "B-cohesive"};  // workloads.hpp
   std::vector<int> thread_counts{1, 2};
+  std::vector<int> batches{1};  // samples stepped together (copies of the state), per measurement
   int steps = 20000;
   double local_damping = 0.0;  // lambda of the kicks (the shipped scenes relax with 0.3)
   int repeats = 1;             // timed blocks of `steps` per measurement: the fastest and the median
@@ -23,6 +24,7 @@ struct BenchOptions {
   // Child mode: one measurement of the step kernels in this process.
   bool child = false;
   int child_n = 0;
+  int child_batch = 1;
   std::string child_state;
 };
 

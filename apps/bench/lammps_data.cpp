@@ -91,4 +91,25 @@ PeerState read_lammps_data(const std::string& path) {
   return st;
 }
 
+PeerState tiled(const PeerState& peer, int tiles) {
+  PeerState out;
+  const int n = peer.particles.size();
+  out.particles.resize(n * tiles * tiles);
+  out.length[0] = peer.length[0] * tiles;
+  out.length[1] = peer.length[1] * tiles;
+  int k = 0;
+  for (int ty = 0; ty < tiles; ++ty) {
+    for (int tx = 0; tx < tiles; ++tx) {
+      for (int q = 0; q < n; ++q, ++k) {
+        out.particles.sx[k] = (peer.particles.sx[q] + tx) / tiles;
+        out.particles.sy[k] = (peer.particles.sy[q] + ty) / tiles;
+        out.particles.diameter[k] = peer.particles.diameter[q];
+        out.particles.mass[k] = peer.particles.mass[q];
+        out.particles.inertia[k] = peer.particles.inertia[q];
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace cohdem::app

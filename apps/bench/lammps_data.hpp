@@ -14,4 +14,7 @@ struct PeerState {
 // Throws std::runtime_error naming the file and line on malformed input.
 PeerState read_lammps_data(const std::string& path);
 
+// The state repeated `tiles` x `tiles` times (a periodic state stays one).
+PeerState tiled(const PeerState& peer, int tiles);
+
 }  // namespace cohdem::app

@@ -8,37 +8,8 @@
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem::app {
-namespace {
 
-// The peer state repeated `tiles` x `tiles` times (a periodic state stays one).
-PeerState tiled(const PeerState& peer, int tiles) {
-  PeerState out;
-  const int n = peer.particles.size();
-  out.particles.resize(n * tiles * tiles);
-  out.length[0] = peer.length[0] * tiles;
-  out.length[1] = peer.length[1] * tiles;
-  int k = 0;
-  for (int ty = 0; ty < tiles; ++ty) {
-    for (int tx = 0; tx < tiles; ++tx) {
-      for (int q = 0; q < n; ++q, ++k) {
-        out.particles.sx[k] = (peer.particles.sx[q] + tx) / tiles;
-        out.particles.sy[k] = (peer.particles.sy[q] + ty) / tiles;
-        out.particles.diameter[k] = peer.particles.diameter[q];
-        out.particles.mass[k] = peer.particles.mass[q];
-        out.particles.inertia[k] = peer.particles.inertia[q];
-      }
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
-PeerState peer_state_a(const std::string& dir, int n) {
-  const TiledPeerFile source = peer_state_a_source(dir, n);
-  const PeerState peer = read_lammps_data(source.file);
-  return source.tiles == 1 ? peer : tiled(peer, source.tiles);
-}
+PeerState peer_state_a(const std::string& dir, int n) { return peer_state(dir, "A", n); }
 
 SystemState with_contacts(const PeerState& peer, const ContactParams& p) {
   SystemState st;

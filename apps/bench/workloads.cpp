@@ -27,10 +27,21 @@ std::string peer_state_file(const std::string& data_dir, const std::string& work
   return data_dir + "/state" + workload.substr(0, 1) + "_" + std::to_string(n) + ".data";
 }
 
-TiledPeerFile peer_state_a_source(const std::string& data_dir, int n) {
-  if (n == 98784) return {peer_state_file(data_dir, "A", 10976), 3};
-  if (n == 113400) return {peer_state_file(data_dir, "A", 1400), 9};
-  return {peer_state_file(data_dir, "A", n), 1};
+TiledPeerFile peer_state_source(const std::string& data_dir, const std::string& workload, int n) {
+  struct Tiling {
+    int n, from, tiles;
+  };
+  for (const Tiling& t : {Tiling{98784, 10976, 3}, {113400, 1400, 9}, {889056, 10976, 9}, {1020600, 1400, 27}})
+    if (n == t.n) return {peer_state_file(data_dir, workload, t.from), t.tiles};
+  return {peer_state_file(data_dir, workload, n), 1};
+}
+
+TiledPeerFile peer_state_a_source(const std::string& data_dir, int n) { return peer_state_source(data_dir, "A", n); }
+
+PeerState peer_state(const std::string& data_dir, const std::string& workload, int n) {
+  const TiledPeerFile source = peer_state_source(data_dir, workload, n);
+  const PeerState peer = read_lammps_data(source.file);
+  return source.tiles == 1 ? peer : tiled(peer, source.tiles);
 }
 
 std::string missing_peer_state(const BenchOptions& o) {
@@ -45,7 +56,7 @@ std::string missing_peer_state(const BenchOptions& o) {
   if (o.render) return first_missing("--render-sizes", o.render_sizes);
   for (int n : o.sizes) {
     for (const std::string& s : o.states) {
-      const std::string problem = missing("--sizes", n, peer_state_file(o.data_dir, s, n), o.data_dir);
+      const std::string problem = missing("--sizes", n, peer_state_source(o.data_dir, s, n).file, o.data_dir);
       if (!problem.empty()) return problem;
     }
   }

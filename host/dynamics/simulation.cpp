@@ -1,11 +1,12 @@
 #include "host/dynamics/simulation.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
 
-#include "host/dynamics/remaining_time.hpp"
+#include "host/dynamics/interruption.hpp"
+#include "host/dynamics/lockstep.hpp"
+#include "host/dynamics/relaxation.hpp"
 #include "host/state/finite_watchdog.hpp"
 
 namespace cohdem {
@@ -76,16 +77,29 @@ void Simulation::update_stress() {
 }
 
 const StepTotals& Simulation::step() {
-  PeriodicCell mid, after;
-  control_.begin_step(cell_, stress_, dt_, mid, after);
-  totals_ = core_.step(dt_, mid, after);
+  std::vector<StepRequest> one{begin_step()};
+  DemCore::step_together(one);
+  if (one[0].error) std::rethrow_exception(one[0].error);
+  end_step(one[0].totals);
+  return totals_;
+}
+
+StepRequest Simulation::begin_step() {
+  StepRequest r;
+  r.core = &core_;
+  r.dt = dt_;
+  control_.begin_step(cell_, stress_, dt_, r.mid, r.after);
+  return r;
+}
+
+void Simulation::end_step(const StepTotals& totals) {
+  totals_ = totals;
   update_stress();
   control_.end_step(cell_, stress_, dt_);
   ++step_;
   time_ += dt_;
   check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // before anything is recorded
   if (step_ % timeseries_every_ == 0) record_row();
-  return totals_;
 }
 
 void Simulation::record_row() {
@@ -106,39 +120,23 @@ double Simulation::coordination() const { return 2.0 * totals_.interacting / std
 
 RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
                               const std::function<void(const Progress&)>& on_progress, double progress_seconds) {
-  using clock = std::chrono::steady_clock;
-  const auto start = clock::now();
-  auto last_report = start;
-  RelaxResult r;
-  const double t_start = time_;
-  const long long max_steps = (long long)std::ceil(max_time / dt_);
-  for (long long k = 0; k < max_steps; ++k) {
+  Relaxation task(*this, criterion, max_time, check_every, on_progress, progress_seconds);
+  run(task);
+  return task.result();
+}
+
+void Simulation::advance(long long steps) {
+  StepCount task(*this, steps);
+  run(task);
+}
+
+void Simulation::run(SteppingTask& task) {
+  if (lockstep_) return lockstep_->step_until_finished(task);
+  while (!task.finished()) {
+    stop_if_requested();
     step();
-    if (step_ % check_every == 0) {
-      core_.set_local_damping(gate_.update(time_, totals_.touching, totals_.interacting));
-      r.last_check = check(criterion);
-      if (r.last_check.converged()) {
-        r.equilibrated = true;
-        break;
-      }
-    }
-    if (on_progress && (k & 255) == 0) {
-      const auto now = clock::now();
-      if (std::chrono::duration<double>(now - last_report).count() >= progress_seconds) {
-        last_report = now;
-        const double wall = std::chrono::duration<double>(now - start).count();
-        // At most: the budget's steps left, at the pace of those done.
-        const double remaining = remaining_seconds(wall, double(k + 1), double(max_steps - k - 1));
-        const EquilibriumCheck c = check(criterion);
-        on_progress({time_, 0.5 * (stress_[0][0] + stress_[1][1]), solid_fraction(), c.kinetic_per_grain, c.max_force,
-                     wall, remaining});
-      }
-    }
+    task.after_step();
   }
-  if (!r.equilibrated) r.last_check = check(criterion);
-  r.simulated_time = time_ - t_start;
-  r.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
-  return r;
 }
 
 EquilibriumCheck Simulation::check(const EquilibriumCriterion& criterion) const {

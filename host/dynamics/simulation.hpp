@@ -27,6 +27,10 @@ struct Progress {
   double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall, eta_wall;
 };
 
+class Lockstep;
+class Relaxation;
+class SteppingTask;
+
 class Simulation {
  public:
   // `state` holds particles (and, on restart, forces, contacts and stress). With
@@ -42,13 +46,22 @@ class Simulation {
     core_.set_local_damping(gate_.initial());
   }
 
-  // Advances one time step.
+  // Advances one time step: begin_step(), the kernels' step (DemCore::step_together), end_step().
   const StepTotals& step();
+  // The two halves of step() around the kernels' step, which a Lockstep takes for several
+  // samples at once: the cell's prediction, then its correction with the new forces.
+  StepRequest begin_step();
+  void end_step(const StepTotals& totals);
+
+  // Steps taken with the other samples of `lockstep` (lockstep.hpp) from now on; nullptr: alone.
+  void set_lockstep(Lockstep* lockstep) { lockstep_ = lockstep; }
 
   // Runs until the equilibrium criterion holds (checked every `check_every` steps of the global
   // step count) or `max_time` of simulated time is spent.
   RelaxResult relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
                     const std::function<void(const Progress&)>& on_progress = nullptr, double progress_seconds = 5.0);
+  // Advances `steps` time steps.
+  void advance(long long steps);
 
   // The criterion at the current configuration (static forces, kinetic energy of the last step).
   EquilibriumCheck check(const EquilibriumCriterion& criterion) const;
@@ -57,6 +70,7 @@ class Simulation {
   const StepTotals& totals() const { return totals_; }
   const double (&stress() const)[2][2] { return stress_; }
   double time() const { return time_; }
+  long long step_count() const { return step_; }
   double dt() const { return dt_; }
   double solid_fraction() const;
   double coordination() const;  // z = 2 N_c / N over interacting pairs
@@ -67,10 +81,13 @@ class Simulation {
   std::vector<TimeSeriesRow> take_timeseries();
 
  private:
+  friend class Relaxation;
+  void run(SteppingTask& task);  // alone, or with the lockstep's other samples
   void update_stress();
   void record_row();
 
   DemCore core_;
+  Lockstep* lockstep_ = nullptr;
   DampingGate gate_;
   CellControl control_;
   CellState cell_;

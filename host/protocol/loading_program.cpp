@@ -11,6 +11,7 @@ namespace {
 // admits 0.01 10^(25/8) = 13.335, and 1.33e-3 admits 1e-5 10^(17/8) = 1.334e-3.
 std::vector<double> rising(double p0, double top, int per_decade) {
   std::vector<double> out;
+  if (!(p0 > 0.0)) return out;  // a program at P = 0 is that one state (the scene bounds the rest)
   for (int k = 1;; ++k) {
     const double p = p0 * std::pow(10.0, double(k) / per_decade);
     if (p > top * 1.01) break;

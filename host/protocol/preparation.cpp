@@ -12,10 +12,10 @@
 namespace cohdem {
 namespace {
 
-// Square bins of at least d_max: an overlap test looks at the 3x3 bins around a disk.
+// Square bins (bins_per_side): an overlap test looks at the 3x3 bins around a disk.
 class Bins {
  public:
-  Bins(double side, double d_max) : nb_(std::max(1, int(side / d_max))), members_(size_t(nb_) * nb_) {}
+  Bins(double side, double d_max, int n) : nb_(bins_per_side(side, d_max, n)), members_(size_t(nb_) * nb_) {}
   int of(double sx, double sy) const {
     const int bx = std::min(nb_ - 1, int(sx * nb_)), by = std::min(nb_ - 1, int(sy * nb_));
     return bx + nb_ * by;
@@ -46,7 +46,7 @@ SystemState hard_disk_fluid(const GrainsSpec& grains, int n, double phi, std::ui
   SystemState st = random_sample(grains, n, phi, seed);
   ParticleSnapshot& p = st.particles;
   const double side = st.cell.length[0];
-  Bins bins(side, grains.d_max);
+  Bins bins(side, grains.d_max, n);
   std::vector<int> bin_of(n);
   for (int k = 0; k < n; ++k) {
     bin_of[k] = bins.of(p.sx[k], p.sy[k]);

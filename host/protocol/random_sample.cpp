@@ -36,8 +36,8 @@ SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint
   const double side = std::sqrt(area / phi);
   st.cell.length[0] = st.cell.length[1] = side;
 
-  // Grid of bins at least d_max wide: overlap tests look at the 3x3 bins around a candidate.
-  const int nb = std::max(1, int(side / grains.d_max));
+  // Overlap tests look at the 3x3 bins around a candidate.
+  const int nb = bins_per_side(side, grains.d_max, n);
   std::vector<std::vector<int>> bins(size_t(nb) * nb);
   const long long max_attempts = 2000LL * n + 100000;
   long long attempts = 0;
@@ -76,6 +76,11 @@ SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint
   // Inserted at random places, stored along a space-filling curve (kernels/spatial_order.hpp).
   st.particles = reordered(p, hilbert_order(p, st.cell.length));
   return st;
+}
+
+int bins_per_side(double side, double d_max, int n) {
+  const double most = 2.0 * std::sqrt(double(n)) + 3.0;
+  return std::max(1, int(std::min(side / d_max, most)));
 }
 
 }  // namespace cohdem

@@ -22,4 +22,9 @@ class UniformRandom {
 // insertion stalls.
 SystemState random_sample(const GrainsSpec& grains, int n, double phi, std::uint64_t seed);
 
+// Bins along each side of the square grid that the overlap tests of the preparations use: bins
+// at least d_max wide, and at most 2 sqrt(n) + 3 of them, so that a dilute sample (sample.phi =
+// 1e-9) does not allocate a bin for every empty patch of its cell.
+int bins_per_side(double side, double d_max, int n);
+
 }  // namespace cohdem

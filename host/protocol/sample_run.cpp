@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "host/dynamics/interruption.hpp"
 #include "host/dynamics/remaining_time.hpp"
 #include "host/dynamics/simulation.hpp"
 #include "host/io/run_file.hpp"
@@ -34,12 +35,13 @@ StateRecord make_record(const Scene& scene, const Stage& stage, int index, Syste
 
 // Fixed cell, Maxwell velocities, until every disk belongs to one cluster (checked every T0/2).
 StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemState start, std::uint64_t seed,
-                      const std::function<void(StageProgress&)>& report, double progress_seconds,
+                      const std::function<void(StageProgress&)>& report, double progress_seconds, Lockstep* lockstep,
                       std::vector<TimeSeriesRow>& rows) {
   const auto t0 = Clock::now();
   const double v_star = std::sqrt(scene.material.f0 * scene.material.d0 / scene.grains.mass_max);
   maxwell_velocities(start.particles, scene.sample.v0 * v_star, seed);
   Simulation sim(scene, start, /*has_forces=*/false);
+  sim.set_lockstep(lockstep);
   const double unit = scene.inertial_time();
   const long long chunk = std::max<long long>(1, (long long)std::ceil(0.5 * unit / sim.dt()));
   const double budget = scene.sample.aggregation_time * unit;
@@ -47,7 +49,7 @@ StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemS
   int clusters = cluster_count(sim.size(), sim.snapshot().contacts);
   auto last = Clock::now();
   while (clusters > 1 && sim.time() - t_start < budget) {
-    for (long long k = 0; k < chunk; ++k) sim.step();
+    sim.advance(chunk);
     clusters = cluster_count(sim.size(), sim.snapshot().contacts);
     if (report && seconds_since(last) >= progress_seconds) {
       last = Clock::now();
@@ -72,11 +74,12 @@ StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemS
 }
 
 StateRecord relax(const Scene& scene, const Stage& stage, int index, const SystemState& start, bool has_forces,
-                  const std::function<void(StageProgress&)>& report, double progress_seconds,
+                  const std::function<void(StageProgress&)>& report, double progress_seconds, Lockstep* lockstep,
                   std::vector<TimeSeriesRow>& rows) {
   SystemState s = start;
   s.pressure = stage.pressure;
   Simulation sim(scene, s, has_forces);
+  sim.set_lockstep(lockstep);
   sim.set_cell_control(stress_control_for(scene, stage.pressure));
   const double unit = scene.inertial_time_at(stage.pressure);
   sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * unit);
@@ -176,10 +179,10 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
           break;
         }
         case Stage::Kind::aggregate:
-          rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, rows);
+          rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, cb.lockstep, rows);
           break;
         case Stage::Kind::relax:
-          rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, rows);
+          rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, cb.lockstep, rows);
           break;
       }
     } catch (const NumericalFailure& e) {
@@ -188,6 +191,10 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
           fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
                       "keeps its {} earlier state(s)",
                       path, k, stage.label, e.what(), k));
+    } catch (const Interrupted& e) {
+      throw Interrupted(e.signal(), fmt::format("{}: {} during state {} ({}); the run file keeps its {} earlier "
+                                                "state(s): run the same command again to resume from there",
+                                                path, e.what(), k, stage.label, k));
     } catch (const CellTooSmall& e) {
       // The scene check of N assumes no disk packing beyond 0.9069; large overlaps (P near K_N)
       // pack denser, and the cell of a small sample then shrinks below the neighbor cutoff.

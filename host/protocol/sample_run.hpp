@@ -15,6 +15,8 @@
 
 namespace cohdem {
 
+class Lockstep;
+
 struct SampleId {
   SampleType type = SampleType::type1;
   std::uint64_t seed = 1;
@@ -38,6 +40,8 @@ struct SampleCallbacks {
   std::function<void(const Stage&, const StateRecord&)> stage_done;
   double progress_seconds = 5.0;
   StateObservers observers;  // per-state and per-sample work beside the run, in order
+  // The batch this sample is stepped in, when run_sample runs as one of its jobs; nullptr: alone.
+  Lockstep* lockstep = nullptr;
 };
 
 struct SampleOutcome {

@@ -154,11 +154,11 @@ class TableReader {
     fail(fmt::format("{} = {} is out of range: allowed {}{}", full(key), value, range, why.empty() ? "" : ": " + why));
   }
 
-  // Reads and range-checks an int-sized integer in [lo, INT_MAX].
-  void count(const char* key, int& out, long long lo) const {
+  // Reads and range-checks an int-sized integer in [lo, hi].
+  void count(const char* key, int& out, long long lo, long long hi = INT_MAX) const {
     long long v = out;
     if (!integer(key, v)) return;
-    require(v >= lo && v <= INT_MAX, key, v, fmt::format("[{}, {}]", lo, INT_MAX));
+    require(v >= lo && v <= hi, key, v, fmt::format("[{}, {}]", lo, hi));
     out = static_cast<int>(v);
   }
 
@@ -267,6 +267,12 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
   r.positive("aggregation_time", s.aggregation_time);
 }
 
+// Bounds that keep a program's plan and scales finite: absolute pressures, the steps of a decade,
+// and the states of one branch of the program.
+constexpr double kMaxPressure = 1e300;
+constexpr long long kMaxStepsPerDecade = 10000;
+constexpr int kMaxProgramStates = 100000;
+
 // Exactly one pressure unit: P_star, P_over_KN or P; every pressure of the program is converted
 // to the absolute P here.
 void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g, ProgramSpec& p) {
@@ -290,19 +296,31 @@ void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec&
     if (r.has(other) && std::string(other) != unit_s + "_max")
       r.fail(fmt::format("program.{} does not match the unit of program.{}: give program.{}_max", other, unit, unit));
   }
+  // Pressures whose steps (a tenth of a decade and more above them) and derived scales stay finite.
+  const double highest = kMaxPressure / scale;
   double v = 0;
   r.number(unit, v);
-  r.require(v >= 0, unit, v, "[0, inf)");
+  r.require(v >= 0 && v <= highest, unit, v, fmt::format("[0, {:g}]", highest));
   p.pressure = v * scale;
   const std::string max_key = unit_s + "_max";
   double top = v;
   if (r.number(max_key.c_str(), top))
-    r.require(top >= v, max_key.c_str(), top, fmt::format("[{} = {}, inf)", r.full(unit), v));
+    r.require(top >= v && top <= highest, max_key.c_str(), top,
+              fmt::format("[{} = {}, {:g}]", r.full(unit), v, highest));
   p.max_pressure = top * scale;
-  r.count("steps_per_decade", p.steps_per_decade, 1);
+  r.count("steps_per_decade", p.steps_per_decade, 1, kMaxStepsPerDecade);
   r.boolean("decompress", p.decompress);
   p.decompression_steps_per_decade = p.steps_per_decade;
-  r.count("decompression_steps_per_decade", p.decompression_steps_per_decade, 1);
+  r.count("decompression_steps_per_decade", p.decompression_steps_per_decade, 1, kMaxStepsPerDecade);
+  if (v > 0 && top > v) {
+    const double states = std::log10(top / v) * std::max(p.steps_per_decade, p.decompression_steps_per_decade);
+    if (states > kMaxProgramStates)
+      r.fail(
+          fmt::format("program.steps_per_decade = {} over the {:.3g} decades from {} = {} to {} = {} makes {:.3g} "
+                      "states per branch: allowed at most {}",
+                      std::max(p.steps_per_decade, p.decompression_steps_per_decade), std::log10(top / v), r.full(unit),
+                      v, r.full(max_key.c_str()), top, states, kMaxProgramStates));
+  }
   std::vector<double> cycles;
   if (r.numbers("cycles", cycles)) {
     double previous = v;

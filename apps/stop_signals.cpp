@@ -1,0 +1,26 @@
+#include "stop_signals.hpp"
+
+#include <csignal>
+
+#include "host/dynamics/interruption.hpp"
+
+namespace cohdem::app {
+namespace {
+
+extern "C" void on_stop_signal(int signal) {
+  request_stop(signal);
+  std::signal(signal, SIG_DFL);  // the second one is not caught
+}
+
+}  // namespace
+
+void catch_stop_signals() {
+  struct sigaction action = {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: a wait for the workers returns, to pass the signal on
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+}
+
+}  // namespace cohdem::app

@@ -1,0 +1,54 @@
+#include "host/dynamics/relaxation.hpp"
+
+#include <cmath>
+
+#include "host/dynamics/remaining_time.hpp"
+
+namespace cohdem {
+
+Relaxation::Relaxation(Simulation& simulation, const EquilibriumCriterion& criterion, double max_time, int check_every,
+                       const std::function<void(const Progress&)>& on_progress, double progress_seconds)
+    : SteppingTask(simulation),
+      criterion_(criterion),
+      on_progress_(on_progress),
+      check_every_(check_every),
+      progress_seconds_(progress_seconds),
+      max_steps_((long long)std::ceil(max_time / simulation.dt())),
+      t_start_(simulation.time()),
+      start_(Clock::now()),
+      last_report_(start_) {}
+
+void Relaxation::after_step() {
+  Simulation& sim = simulation_;
+  const long long k = done_++;
+  if (sim.step_ % check_every_ == 0) {
+    sim.core_.set_local_damping(sim.gate_.update(sim.time_, sim.totals_.touching, sim.totals_.interacting));
+    result_.last_check = sim.check(criterion_);
+    if (result_.last_check.converged()) {
+      result_.equilibrated = true;
+      return;
+    }
+  }
+  if (on_progress_ && (k & 255) == 0) {
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_report_).count() >= progress_seconds_) {
+      last_report_ = now;
+      const double wall = std::chrono::duration<double>(now - start_).count();
+      // At most: the budget's steps left, at the pace of those done.
+      const double remaining = remaining_seconds(wall, double(k + 1), double(max_steps_ - k - 1));
+      const EquilibriumCheck c = sim.check(criterion_);
+      on_progress_({sim.time_, 0.5 * (sim.stress_[0][0] + sim.stress_[1][1]), sim.solid_fraction(), c.kinetic_per_grain,
+                    c.max_force, wall, remaining});
+    }
+  }
+}
+
+RelaxResult Relaxation::result() {
+  Simulation& sim = simulation_;
+  if (!result_.equilibrated) result_.last_check = sim.check(criterion_);
+  result_.simulated_time = sim.time_ - t_start_;
+  result_.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+  return result_;
+}
+
+}  // namespace cohdem

@@ -1,0 +1,33 @@
+#pragma once
+// Simulation::relax as a stepping task: the equilibrium checks and the progress reports after
+// each step, until the criterion holds or the budget is spent.
+#include <chrono>
+#include <functional>
+
+#include "host/dynamics/simulation.hpp"
+#include "host/dynamics/stepping_task.hpp"
+
+namespace cohdem {
+
+class Relaxation : public SteppingTask {
+ public:
+  Relaxation(Simulation& simulation, const EquilibriumCriterion& criterion, double max_time, int check_every,
+             const std::function<void(const Progress&)>& on_progress, double progress_seconds);
+
+  bool finished() const override { return result_.equilibrated || done_ >= max_steps_; }
+  void after_step() override;
+  RelaxResult result();  // once finished: the last check, the simulated and wall time
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  const EquilibriumCriterion& criterion_;
+  const std::function<void(const Progress&)>& on_progress_;
+  int check_every_;
+  double progress_seconds_;
+  long long max_steps_, done_ = 0;
+  double t_start_;
+  Clock::time_point start_, last_report_;
+  RelaxResult result_;
+};
+
+}  // namespace cohdem
