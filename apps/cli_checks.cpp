@@ -65,7 +65,8 @@ CLI::Validator folder_to_write() {
   return CLI::Validator(
       [](std::string& text) {
         const std::filesystem::path path(text);
-        if (std::filesystem::exists(path) && !std::filesystem::is_directory(path))
+        std::error_code ec;  // a name too long or unreadable: output_folder_problem says it
+        if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec))
           return fmt::format("'{}' is a file, not a folder", text);
         return std::string();
       },

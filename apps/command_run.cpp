@@ -317,6 +317,11 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
     return kExitBadInput;
   }
   if (!options.output.empty()) scene.output.directory = options.output;
+  if (const std::string problem = output_folder_problem(scene.output.directory); !problem.empty()) {
+    fmt::print(stderr, "cohdem: {} = '{}': {}\n", options.output.empty() ? "scene output.directory" : "--output",
+               scene.output.directory, problem);
+    return kExitBadInput;
+  }
   const std::vector<SampleId> samples = campaign_samples(scene);
   if (options.sample_index >= 0) {  // a worker of a campaign (campaign_workers.hpp)
     if (options.sample_index >= int(samples.size())) {

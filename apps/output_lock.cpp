@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -24,6 +25,28 @@ std::string holder_of(int fd) {
 }
 
 }  // namespace
+
+std::string output_folder_problem(const std::string& directory) {
+  namespace fs = std::filesystem;
+  if (directory.empty()) return "the folder name is empty";
+  if (directory.size() > PATH_MAX - 64) return fmt::format("the path is too long ({} characters)", directory.size());
+  for (const fs::path& part : fs::path(directory))
+    if (part.native().size() > NAME_MAX)
+      return fmt::format("the name '{}...' is too long ({} characters, at most {})", part.native().substr(0, 16),
+                         part.native().size(), NAME_MAX);
+  std::error_code ec;
+  fs::path at = fs::absolute(directory, ec);
+  if (ec) return ec.message();
+  // The folder itself, else the nearest existing folder above it, must be a writable folder.
+  while (!fs::exists(at, ec)) {
+    if (!at.has_parent_path() || at.parent_path() == at) return "no existing folder above it";
+    at = at.parent_path();
+  }
+  if (!fs::is_directory(at, ec)) return fmt::format("'{}' is a file, not a folder", at.string());
+  if (access(at.c_str(), W_OK | X_OK) != 0)
+    return fmt::format("'{}' cannot be written: {}", at.string(), std::strerror(errno));
+  return "";
+}
 
 std::string OutputLock::acquire(const std::string& directory) {
   std::error_code ec;

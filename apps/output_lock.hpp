@@ -7,6 +7,11 @@
 
 namespace cohdem::app {
 
+// Why a run could not write into `directory` (created if missing), or "" when it can: a file in
+// the way, a parent that is not a writable folder, a name too long. Checked at `run --check` and
+// before any work, so that a run never fails on its output path after it started.
+std::string output_folder_problem(const std::string& directory);
+
 class OutputLock {
  public:
   // Takes the lock of `directory`, creating the folder if needed. Returns "" on success, else

@@ -35,6 +35,11 @@ refused "subcommand is required"
 # run
 refused scene run missing.toml
 refused --output run "$scene" -o not_a_folder --check
+# Output paths a run could not write into are refused by --check already.
+refused "is a file, not a folder" run "$scene" -o run.h5/sub --check
+refused "too long" run "$scene" -o "$(printf 'x%.0s' $(seq 1 300))" --check
+sed 's#^directory = .*#directory = "run.h5"#' "$scene" > file_as_output.toml
+refused "output.directory = 'run.h5': '.*run.h5' is a file" run file_as_output.toml --check
 refused --jobs run "$scene" --jobs 0 --check
 refused --batch run "$scene" --batch 0 --check
 refused --batch run "$scene" --batch x --check
