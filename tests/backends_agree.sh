@@ -22,28 +22,8 @@ if [ -z "$reference" ] || [ ! -x "$reference" ]; then
   echo "SKIPPED: no CPU build to compare with (configure with -DCOHDEM_CPU_REFERENCE=PATH/cohdem)"
   exit 77
 fi
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-cd "$work"
-py=/usr/bin/python3
-[ -x "$py" ] || py=python3
-scene() {  # scene OUTPUT_DIRECTORY: the default material, a small type 1 sample, a short program
-  cat <<TOML
-[sample]
-type = "type1"
-N = 300
-[program]
-P_star = 0.1
-P_star_max = 0.3
-steps_per_decade = 4
-decompress = false
-moduli = false
-[analysis]
-at_end = false
-[output]
-directory = "$1"
-TOML
-}
+source "$src/tests/script_setup.sh"
+scene() { short_program_scene "$1" 300 1 4; }  # scene OUTPUT_DIRECTORY
 scene gpu > gpu.toml
 scene cpu > cpu.toml
 "$cohdem" run gpu.toml > gpu.log 2>&1 || { cat gpu.log; echo "FAIL: the GPU run"; exit 1; }

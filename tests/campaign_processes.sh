@@ -10,11 +10,7 @@
 set -euo pipefail
 cohdem=$1
 src=$2
-work=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-cd "$work"
-py=/usr/bin/python3
-[ -x "$py" ] || py=python3
+source "$src/tests/script_setup.sh"
 
 scene() {  # scene OUTPUT_DIRECTORY
   sed -e 's/^seed = 1/seed = 1\nsamples = 4/' -e "s#^directory = .*#directory = \"$1\"#" \

@@ -13,30 +13,9 @@ set -euo pipefail
 cohdem=$1
 src=$2
 mode=$3
-work=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
-cd "$work"
-py=/usr/bin/python3
-[ -x "$py" ] || py=python3
+source "$src/tests/script_setup.sh"
 
-scene() {  # scene OUTPUT_DIRECTORY
-  cat <<TOML
-[sample]
-type = "type1"
-N = 200
-samples = 2
-[program]
-P_star = 0.1
-P_star_max = 0.3
-steps_per_decade = 8
-decompress = false
-moduli = false
-[analysis]
-at_end = false
-[output]
-directory = "$1"
-TOML
-}
+scene() { short_program_scene "$1" 200 2 8; }  # scene OUTPUT_DIRECTORY
 fail() {
   for f in *.log; do echo "== $f"; cat "$f"; done
   echo "FAIL: $*"
@@ -93,31 +72,30 @@ if [ "$mode" = lock ]; then
   exit 0
 fi
 
-# SIGTERM to a one-process run, once a few states are saved.
-scene term > term.toml
-"$cohdem" --threads 1 run term.toml --jobs 1 > term1.log 2>&1 &
-pid=$!
-wait_for term1.log "type1_s1 state 2 "
-kill -TERM $pid
-ended_within $pid 30
-[ "$rc" = 143 ] || fail "SIGTERM: exit status $rc, not 143"
-grep -q "interrupted by SIGTERM during state [0-9]" term1.log || fail "SIGTERM: no message saying where the run stopped"
-grep -q "run the same command again to resume" term1.log || fail "SIGTERM: no word on how to resume"
-[ -z "$(find term -name '*.tmp')" ] || fail "SIGTERM: a temporary file was left"
-"$cohdem" info term/type1_s1.h5 > info.log 2>&1 || fail "SIGTERM: the run file does not read back"
-"$cohdem" --threads 1 run term.toml --jobs 1 > term2.log 2>&1 || fail "SIGTERM: the resumed run"
-grep -q "resumed from state" term2.log || fail "SIGTERM: the second run did not resume"
-same_as_reference term "SIGTERM, resumed"
-
-# SIGINT (Ctrl-C) to a campaign in 2 worker processes.
-scene int > int.toml
-"$cohdem" --threads 1 run int.toml --jobs 2 > int1.log 2>&1 &
-pid=$!
-wait_for int1.log "state 2 "
-kill -INT $pid
-ended_within $pid 30
-[ "$rc" = 130 ] || fail "SIGINT: exit status $rc, not 130"
-[ "$(grep -c 'interrupted by SIGINT during state' int1.log)" = 2 ] || fail "SIGINT: not both workers stopped with a message"
-pgrep -f "^$cohdem .*int.toml" > /dev/null && fail "SIGINT: a worker outlived the campaign"
-"$cohdem" --threads 1 run int.toml --jobs 2 > int2.log 2>&1 || fail "SIGINT: the resumed campaign"
-same_as_reference int "SIGINT to 2 workers, resumed"
+# stopped_by SIGNAL STATUS JOBS: a campaign in JOBS processes, sent SIGNAL once a state is
+# saved, exits STATUS between two steps: each process says where it stopped and how to resume, no
+# process outlives it, no temporary file is left, the run files read back, and the campaign
+# resumes to the uninterrupted states.
+stopped_by() {
+  local signal=$1 status=$2 jobs=$3 dir=stopped_$1_$3 pid f
+  scene "$dir" > "$dir.toml"
+  "$cohdem" --threads 1 run "$dir.toml" --jobs "$jobs" > "$dir.1.log" 2>&1 &
+  pid=$!
+  wait_for "$dir.1.log" "state 2 "
+  kill "-$signal" $pid
+  ended_within $pid 30
+  [ "$rc" = "$status" ] || fail "$signal: exit status $rc, not $status"
+  [ "$(grep -c "interrupted by SIG$signal during state [0-9]" "$dir.1.log")" = "$jobs" ] ||
+    fail "$signal: not each of the $jobs process(es) said where it stopped"
+  grep -q "run the same command again to resume" "$dir.1.log" || fail "$signal: no word on how to resume"
+  pgrep -f "^$cohdem .*$dir.toml" > /dev/null && fail "$signal: a worker outlived the campaign"
+  [ -z "$(find "$dir" -name '*.tmp')" ] || fail "$signal: a temporary file was left"
+  for f in "$dir"/type1_s*.h5; do
+    "$cohdem" info "$f" > info.log 2>&1 || fail "$signal: $f does not read back"
+  done
+  "$cohdem" --threads 1 run "$dir.toml" --jobs "$jobs" > "$dir.2.log" 2>&1 || fail "$signal: the resumed run"
+  grep -q "resumed from state" "$dir.2.log" || fail "$signal: the second run did not resume"
+  same_as_reference "$dir" "SIG$signal to $jobs process(es), resumed"
+}
+stopped_by TERM 143 1  # a one-process run
+stopped_by INT 130 2   # Ctrl-C to a campaign in 2 worker processes

@@ -34,8 +34,7 @@ void Lockstep::entry(unsigned high, unsigned low) {
   } catch (...) {
     m.job_error = std::current_exception();
   }
-  m.ended = true;  // returning resumes the scheduler (uc_link)
-}
+}  // returning resumes the scheduler (uc_link)
 
 void Lockstep::resume(int member) {
   current_ = member;

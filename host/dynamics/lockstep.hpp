@@ -47,7 +47,6 @@ class Lockstep {
     ucontext_t context;
     void* stack = nullptr;
     SteppingTask* task = nullptr;  // waiting to be stepped
-    bool ended = false;
     std::exception_ptr job_error, task_error;
   };
   static void entry(unsigned high, unsigned low);  // a job's coroutine
