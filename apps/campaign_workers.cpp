@@ -56,7 +56,7 @@ pid_t start_worker(const WorkerPlan& plan, int sample) {
     // Only async-signal-safe calls between fork and exec: this process may run OpenMP threads.
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     // Its own process group: a terminal's Ctrl-C reaches the parent alone, which passes it on
-    // once (a second SIGINT would kill a worker at once, stop_signals.hpp).
+    // once and waits for the workers.
     setpgid(0, 0);
     if (getppid() != parent) _exit(kExitFailure);  // the parent died before the line above
     execve(argv[0], argv.data(), envp.data());

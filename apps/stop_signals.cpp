@@ -7,10 +7,9 @@
 namespace cohdem::app {
 namespace {
 
-extern "C" void on_stop_signal(int signal) {
-  request_stop(signal);
-  std::signal(signal, SIG_DFL);  // the second one is not caught
-}
+// Every signal is caught alike: tools such as timeout(1) send one to the process and another to
+// its group, and a second one must not kill a run that is stopping cleanly (SIGKILL still does).
+extern "C" void on_stop_signal(int signal) { request_stop(signal); }
 
 }  // namespace
 
