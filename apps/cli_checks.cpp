@@ -18,6 +18,17 @@ std::optional<double> finite_number(const std::string& text) {
 
 }  // namespace
 
+std::vector<std::string> list_items(const std::string& text) {
+  std::vector<std::string> items(1);
+  for (char c : text) {
+    if (c == ',')
+      items.emplace_back();
+    else
+      items.back() += c;
+  }
+  return items;
+}
+
 CLI::Validator whole_in(long long lo, long long hi) {
   return CLI::Validator(
       [=](std::string& text) {
@@ -51,6 +62,7 @@ CLI::Validator finite_positive() {
 CLI::Validator file_to_write() {
   return CLI::Validator(
       [](std::string& text) {
+        if (text.empty()) return std::string("an empty file name");
         const std::filesystem::path path(text);
         if (std::filesystem::is_directory(path)) return fmt::format("'{}' is a folder, not a file", text);
         const std::filesystem::path folder = path.parent_path();
@@ -64,6 +76,7 @@ CLI::Validator file_to_write() {
 CLI::Validator folder_to_write() {
   return CLI::Validator(
       [](std::string& text) {
+        if (text.empty()) return std::string("an empty folder name");
         const std::filesystem::path path(text);
         std::error_code ec;  // a name too long or unreadable: output_folder_problem says it
         if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec))

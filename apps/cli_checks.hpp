@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include <climits>
+#include <string>
+#include <vector>
 
 namespace cohdem::app {
 
@@ -30,5 +32,31 @@ CLI::Validator file_to_write();
 // A folder to be written into: one that exists, or a path where nothing is yet (the command
 // makes it).
 CLI::Validator folder_to_write();
+
+// The items of a comma-separated list, empty ones included ("1400,,5600" has three, "A," two).
+std::vector<std::string> list_items(const std::string& text);
+
+// A comma-separated list option whose every item passes `item` and converts to T. CLI11's own
+// `->delimiter(',')` drops an empty item, so that "1400,,5600" or "A," would pass for a shorter
+// list; here an empty item is refused like any other bad one, naming the option.
+template <class T>
+CLI::Option* add_list_option(CLI::App* app, const std::string& name, std::vector<T>& out,
+                             const std::string& description, const CLI::Validator& item) {
+  std::string defaults;
+  for (const T& v : out) defaults += (defaults.empty() ? "" : ",") + CLI::detail::to_string(v);
+  auto parse = [&out, name, item](const std::string& text) {
+    std::vector<T> values;
+    for (std::string piece : list_items(text)) {
+      if (piece.empty()) throw CLI::ValidationError(name, "'" + text + "' has an empty item");
+      const std::string problem = item(piece);
+      T value{};
+      if (!problem.empty()) throw CLI::ValidationError(name, problem);
+      if (!CLI::detail::lexical_cast(piece, value)) throw CLI::ValidationError(name, "'" + piece + "' is not valid");
+      values.push_back(value);
+    }
+    out = values;
+  };
+  return app->add_option_function<std::string>(name, parse, description)->default_str(defaults)->type_name("LIST");
+}
 
 }  // namespace cohdem::app

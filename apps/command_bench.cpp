@@ -148,28 +148,19 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
   cmd->add_option("--data", o->data_dir, "folder of the LAMMPS peer states (stateA_N.data, stateB_N.data)")
       ->capture_default_str()
       ->check(CLI::ExistingDirectory);
-  // Lists: comma-separated, each item checked on its own.
+  // Lists: comma-separated, each item checked on its own (an empty one too).
   const CLI::Validator size = whole_positive();
-  cmd->add_option("--sizes", o->sizes,
+  add_list_option(cmd, "--sizes", o->sizes,
                   "comma-separated N: the peer states 1400, 5600, 10976, or tiled from them 98784, 113400, 889056, "
-                  "1020600")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(size);
-  cmd->add_option("--states", o->states, "comma-separated workloads: A, A-cohesive, B-cohesive")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(CLI::IsMember(workload_names()));
-  cmd->add_option("--thread-counts", o->thread_counts, "comma-separated thread counts")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(whole_in(1, kMaxThreads));
-  cmd->add_option("--batch", o->batches,
+                  "1020600",
+                  size);
+  add_list_option(cmd, "--states", o->states, "comma-separated workloads: A, A-cohesive, B-cohesive",
+                  CLI::IsMember(workload_names()));
+  add_list_option(cmd, "--thread-counts", o->thread_counts, "comma-separated thread counts", whole_in(1, kMaxThreads));
+  add_list_option(cmd, "--batch", o->batches,
                   "comma-separated numbers of samples stepped together (copies of the state, their kernels in "
-                  "shared launches)")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(whole_in(1, 1024));
+                  "shared launches)",
+                  whole_in(1, 1024));
   cmd->add_option("--steps", o->steps, "timed steps per measurement")->capture_default_str()->check(size);
   cmd->add_option("--repeats", o->repeats,
                   "timed blocks of --steps per measurement; the fastest and the median are reported "
@@ -185,19 +176,14 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
 #if defined(COHDEM_WITH_HOST)
   CLI::Option* moduli =
       cmd->add_flag("--moduli", o->moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
-  cmd->add_option("--moduli-sizes", o->moduli_sizes,
+  add_list_option(cmd, "--moduli-sizes", o->moduli_sizes,
                   "comma-separated N of the moduli benchmark "
-                  "(peer states; 98784 and 113400: the 10976 one tiled 3 x 3, the 1400 one 9 x 9)")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(size)
+                  "(peer states; 98784 and 113400: the 10976 one tiled 3 x 3, the 1400 one 9 x 9)",
+                  size)
       ->needs(moduli);
   CLI::Option* render =
       cmd->add_flag("--render", o->render, "time the force-network pictures instead")->excludes(moduli);
-  cmd->add_option("--render-sizes", o->render_sizes, "comma-separated N of the rendering benchmark")
-      ->delimiter(',')
-      ->capture_default_str()
-      ->check(size)
+  add_list_option(cmd, "--render-sizes", o->render_sizes, "comma-separated N of the rendering benchmark", size)
       ->needs(render);
   cmd->add_option("--render-width", o->render_width, "picture width in pixels")
       ->capture_default_str()

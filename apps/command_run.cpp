@@ -24,6 +24,7 @@
 #include "host/dynamics/remaining_time.hpp"
 #include "host/io/run_file.hpp"
 #include "host/protocol/campaign.hpp"
+#include "host/protocol/sample_file.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
 #include "host/state/finite_watchdog.hpp"
@@ -89,8 +90,9 @@ std::string aids_line(const Scene& s) {
 
 void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   const ContactParams c = s.contact_params();
-  fmt::print("scene {}: {} sample(s) of N = {} ({}; seeds {} to {}), Phi_I = {}\n", s.source, samples.size(),
-             s.sample.n, type_list(s), s.sample.seed, s.sample.seed + s.sample.samples - 1, s.sample.phi);
+  fmt::print("scene {}: {} sample(s) of N = {} ({}; seeds {} to {}), {}\n", s.source, samples.size(), s.sample.n,
+             type_list(s), s.sample.seed, s.sample.seed + s.sample.samples - 1,
+             s.sample.from.empty() ? fmt::format("Phi_I = {}", s.sample.phi) : "from " + sample_file_path(s));
   if (c.f0 > 0) {
     fmt::print(
         "  material: kappa = a K_N/F0 = {:.4g}, K_T/K_N = {:.3g}, mu = {}, e_N = {} (zeta {:.4f}), "
@@ -135,6 +137,14 @@ std::string seconds(double s) {
 // (host/dynamics/lockstep.hpp), in turn when `batch` is 1. `worker`: this process is one of a
 // campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to the
 // process that started it; `summary`: this process writes the summary after each sample.
+// Whether any sample of the campaign has a run file: a campaign whose every sample was refused
+// before its first state (the preparation could not reach sample.phi) writes no summary either.
+bool any_run_file(const Scene& scene) {
+  for (const SampleId& id : campaign_samples(scene))
+    if (std::filesystem::exists(sample_file(scene, id))) return true;
+  return false;
+}
+
 int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
              bool summary, int batch) {
   try {
@@ -232,7 +242,7 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       }
       counted[k] = dynamic_stages(id.type, plans.at(id.type).size());  // a stopped sample has no more to do
       count_done();
-      if (summary) write_campaign_summary(scene, campaign_rows(scene));
+      if (summary && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
     };
     for (size_t first = 0; first < indices.size() && stopped_by == 0; first += size_t(batch)) {
       const size_t last = std::min(indices.size(), first + size_t(batch));
@@ -251,6 +261,9 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return kExitNumericalFailure;
   } catch (const SceneError& e) {  // an input the preparation cannot use (the message names the key)
+    fmt::print(stderr, "cohdem: {}\n", e.what());
+    return kExitBadInput;
+  } catch (const DamagedRunFile& e) {  // a run file to resume that cannot be read (the message names it)
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return kExitBadInput;
   } catch (const std::exception& e) {
@@ -312,6 +325,9 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
   Scene scene;
   try {
     scene = load_scene(options.scene_path);
+    // A sample file is read now: a bad one is refused before anything runs (with --check too),
+    // and its disk count is the scene's N from here on.
+    if (!scene.sample.from.empty()) scene.sample.n = sample_from_file(scene).particles.size();
   } catch (const SceneError& e) {
     fmt::print(stderr, "cohdem: {}\n", e.what());
     return kExitBadInput;
@@ -397,7 +413,7 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
             end.seconds, end.status,
             left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs)) : "");
         std::fflush(stdout);
-        if (lead) write_campaign_summary(scene, campaign_rows(scene));
+        if (lead && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
       });
     } catch (const std::exception& e) {
       fmt::print(stderr, "cohdem: {}\n", e.what());
@@ -405,10 +421,14 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
     }
   }
   ensemble_barrier(ensemble);  // every rank's samples are done: the summary covers them all
-  if (lead) {
+  // A run file refused as damaged leaves every file as it was, the summary included.
+  if (lead && any_run_file(scene) && status != kExitBadInput) {
     try {
       const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
       fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
+    } catch (const DamagedRunFile& e) {  // reported by its sample already
+      fmt::print(stderr, "cohdem: campaign summary not written: {}\n", e.what());
+      status = worse_exit(status, kExitBadInput);
     } catch (const std::exception& e) {
       fmt::print(stderr, "cohdem: {}\n", e.what());
       status = worse_exit(status, kExitFailure);

@@ -51,6 +51,7 @@ int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
 #if defined(COHDEM_WITH_HOST)
     add_run_command(app, global, ensemble, this_program(argv[0])),
     add_info_command(app),
+    add_export_command(app),
     add_render_command(app),
     add_analyze_command(app),
     add_plot_command(app),

@@ -34,7 +34,8 @@ packages=(build-essential cmake pkg-config dpkg-dev xz-utils
   libfreetype-dev fonts-dejavu-core
   libcli11-dev libtomlplusplus-dev libfmt-dev
   libopenmpi-dev openmpi-bin
-  libgtest-dev libgmock-dev python3-matplotlib python3-h5py python3-numpy python3-scipy)
+  libgtest-dev libgmock-dev python3-matplotlib python3-h5py python3-numpy python3-scipy
+  python3-paraview lammps)
 
 missing=()
 for p in "${packages[@]}"; do

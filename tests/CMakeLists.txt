@@ -44,6 +44,11 @@ endforeach()
 add_test(NAME determinism_same_digest COMMAND ${CMAKE_COMMAND} -E compare_files digest_t1.txt digest_t2.txt)
 set_tests_properties(determinism_same_digest PROPERTIES FIXTURES_REQUIRED "determinism_t1;determinism_t2")
 
+# Bytes written per append as a run grows (docs/PERFORMANCE.md): a measurement, not a test.
+add_executable(append_bytes_probe append_bytes_probe.cpp)
+target_link_libraries(append_bytes_probe PRIVATE cohdem_io)
+target_compile_options(append_bytes_probe PRIVATE ${COHDEM_WARNINGS})
+
 # Each host test links the lowest layer that holds what it tests: that it links at all shows
 # the layer needs nothing above it (dynamics and protocol link without CHOLMOD, FFTW, OSMesa).
 # The include direction and the libraries' link closures are checked from the sources, and
@@ -89,11 +94,29 @@ foreach(mode lock signals)
            ${PROJECT_SOURCE_DIR} ${mode})
   set_tests_properties(stop_and_lock_${mode} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2 TIMEOUT 400)
 endforeach()
+# A full disk: a clear error (exit 1), the states saved before intact, and a resume once there is
+# room (skipped, exit 77, where a tmpfs cannot be mounted).
+add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
+set_tests_properties(full_disk PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" SKIP_RETURN_CODE 77 TIMEOUT 300)
 add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
 set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME cli_errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_errors PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
+# The input corpus (tests/corpus/): malformed scenes and command lines, each refused with exit
+# status 2 naming the key or option and writing nothing, and extreme but legal scenes run to their
+# end; never a crash or a hang. Prints the counts refused / run / crashed / hung.
+add_test(NAME input_corpus COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/run_corpus.py
+         $<TARGET_FILE:cohdem>)
+set_tests_properties(input_corpus PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" TIMEOUT 300)
+# The exports for the viewers and LAMMPS (docs/EXPORT.md), read back by ParaView's XDMF reader, by
+# LAMMPS and by h5py; a run started from a LAMMPS data file; the forces of one state against
+# LAMMPS's. Skipped (exit 77) without ParaView's Python modules or `lmp`.
+foreach(name export_xdmf export_lammps lammps_forces)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/${name}.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" SKIP_RETURN_CODE 77
+                       TIMEOUT 300)
+endforeach()
 cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_scene)
 cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
 cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)

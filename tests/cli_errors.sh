@@ -29,6 +29,7 @@ refused() {  # NAME ARGS...: exit status 2, a `cohdem` message that contains NAM
 refused --threads --threads 0 info run.h5
 refused --threads --threads x info run.h5
 refused --threads --threads 100000 bench
+refused --threads --threads -1 info run.h5
 refused frobnicate frobnicate
 refused --no-such-option bench --no-such-option
 refused "subcommand is required"
@@ -43,6 +44,9 @@ refused "output.directory = 'run.h5': '.*run.h5' is a file" run file_as_output.t
 refused --jobs run "$scene" --jobs 0 --check
 refused --batch run "$scene" --batch 0 --check
 refused --batch run "$scene" --batch x --check
+refused --output run "$scene" -o "" --check
+mkdir -p a_folder
+refused "scene: File is actually a directory" run a_folder
 refused "choose one" run "$scene" --batch 2 --jobs 2 --check
 # info
 refused file info missing.h5
@@ -82,6 +86,10 @@ refused --render bench --moduli --render
 refused --sizes bench --sizes 0
 refused --sizes bench --sizes 1400,x
 refused --sizes bench --sizes 1234
+# An empty item is refused, not dropped (CLI11's own list splitting would run 1400 and 5600).
+refused "empty item" bench --sizes 1400,,5600
+refused --states bench --states A,
+refused --thread-counts bench --thread-counts ,1
 refused --states bench --states A,C
 refused --thread-counts bench --thread-counts 1,0
 refused --steps bench --steps 0

@@ -1,6 +1,7 @@
 #pragma once
 // Hand-built states for the host-layer tests: disks in a square cell and pairs with given forces.
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "host/state/system_state.hpp"
@@ -17,6 +18,9 @@ inline SystemState disks_in_cell(double l, const std::vector<std::array<double, 
     st.particles.sx[k] = reduced ? disks[k][0] : disks[k][0] / l;
     st.particles.sy[k] = reduced ? disks[k][1] : disks[k][1] / l;
     st.particles.diameter[k] = disks[k][2];
+    // Disks of unit density, so that the state is one a run file accepts (state_checks.hpp).
+    st.particles.mass[k] = 0.25 * M_PI * disks[k][2] * disks[k][2];
+    st.particles.inertia[k] = st.particles.mass[k] * disks[k][2] * disks[k][2] / 8.0;
   }
   return st;
 }

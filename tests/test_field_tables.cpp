@@ -32,14 +32,16 @@ template <class C>
 using ValueOf = typename std::decay_t<C>::value_type;
 
 // Element k of the c-th column of a table: distinct across columns and elements, so that a value
-// copied into the wrong column or to the wrong disk shows. Integers stay in 1..15 (a pair state
-// is a nonzero bit set).
+// copied into the wrong column or to the wrong disk shows. Reals stay in (0, 1), as positions,
+// sizes and masses must (state_checks.hpp); the only integer column tagged, a pair state, takes
+// the valid bit sets.
 template <class T>
 T tag(int c, int k) {
   if constexpr (std::is_floating_point_v<T>) {
-    return T(1000 * (c + 1) + k) + T(0.25);
+    return (T(1000 * (c + 1) + k) + T(0.25)) / T(1e6);
   } else {
-    return T(1 + (7 * c + k) % 15);
+    constexpr unsigned char kStates[] = {1, 2, 6, 10, 14};
+    return T(kStates[(7 * c + k) % 5]);
   }
 }
 
@@ -235,8 +237,12 @@ TEST_F(FieldTables, RunFileHoldsEachColumnAsADatasetAndReadsItBack) {
 TEST_F(FieldTables, ReadingAStateNeedsEveryColumn) {
   const std::string original = saved_state("run.h5", 6);
   auto expect_needed = [&](const std::string& group, const std::string& name) {
-    const std::string path = (dir_ / ("without_" + name + ".h5")).string();
+    // A copy of the run file and its states, in a folder of its own (the links are relative).
+    const fs::path folder = dir_ / ("without_" + name);
+    fs::create_directory(folder);
+    const std::string path = (folder / "run.h5").string();
     fs::copy_file(original, path);
+    fs::copy(original + ".states", path + ".states", fs::copy_options::recursive);
     const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
     ASSERT_GE(file, 0);
     ASSERT_GE(H5Ldelete(file, (group + "/" + name).c_str(), H5P_DEFAULT), 0) << name;
@@ -365,8 +371,8 @@ TEST_F(FieldTables, FileFormatDocumentsEveryColumn) {
     }
     return names;
   };
-  EXPECT_EQ(layout("/states/00000/particles/"), names_of<ParticleSnapshot>());
-  EXPECT_EQ(layout("/states/00000/contacts/"), names_of<ContactSnapshot>());
+  EXPECT_EQ(layout("/particles/"), names_of<ParticleSnapshot>());  // in a state file
+  EXPECT_EQ(layout("/contacts/"), names_of<ContactSnapshot>());
 
   // The row of `name` in the table that follows the paragraph starting with `section`: its cells.
   auto row_of = [&](const std::string& section, const std::string& name) {

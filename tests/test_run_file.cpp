@@ -18,6 +18,7 @@
 #include <iterator>
 #include <limits>
 #include <random>
+#include <set>
 #include <thread>
 #include <type_traits>
 
@@ -40,21 +41,33 @@ StateRecord make_record(int seed, int n_particles, int n_contacts) {
   ParticleSnapshot::for_each_column([&](const auto& column) {  // every column of the table
     for (auto& x : p.*column.values) x = u(rng);
   });
+  // What a loaded state must satisfy (state_checks.hpp): positive sizes, positions in [0, 1).
+  for (auto* column : {&p.diameter, &p.mass, &p.inertia})
+    for (double& x : *column) x = std::abs(x) + 0.1;
+  for (auto* column : {&p.sx, &p.sy})
+    for (double& x : *column) x = (x + 10.0) / 20.0 * 0.999;
   if (n_particles >= 4) {
-    p.fx[0] = -0.0;
-    p.fx[1] = std::numeric_limits<double>::denorm_min();
+    p.fx[0] = p.sx[0] = -0.0;
+    p.fx[1] = p.sy[1] = std::numeric_limits<double>::denorm_min();
     p.fx[2] = std::numeric_limits<double>::max();
     p.fx[3] = std::numeric_limits<double>::lowest();
   }
+  // Distinct pairs i < j, sorted, in every valid state of the bit set.
   ContactSnapshot& c = r.state.contacts;
-  std::uniform_int_distribution<int> index(0, std::max(0, n_particles - 1)), state(1, 3);
-  for (int k = 0; k < n_contacts; ++k) {
+  std::uniform_int_distribution<int> index(0, std::max(0, n_particles - 1)), state(0, 4);
+  const unsigned char states[5] = {1, 2, 6, 10, 14};
+  std::set<std::pair<int, int>> pairs;
+  while (int(pairs.size()) < n_contacts) {
+    const int a = index(rng), b = index(rng);
+    if (a != b) pairs.insert({std::min(a, b), std::max(a, b)});
+  }
+  for (const auto& [i, j] : pairs) {
     ContactSnapshot::for_each_column([&](const auto& column) {  // every column: disks, state bits, values
       using T = typename std::decay_t<decltype(column)>::value_type;
       if constexpr (std::is_same_v<T, int>) {
-        (c.*column.values).push_back(index(rng));
+        (c.*column.values).push_back(column.values == &ContactSnapshot::i ? i : j);
       } else if constexpr (std::is_same_v<T, unsigned char>) {
-        (c.*column.values).push_back((unsigned char)state(rng));
+        (c.*column.values).push_back(states[state(rng)]);
       } else {
         (c.*column.values).push_back(u(rng));
       }
@@ -90,6 +103,13 @@ template <class T>
 void expect_bitwise(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
   ASSERT_EQ(a.size(), b.size()) << what;
   EXPECT_TRUE(a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0) << what;
+}
+
+// "00007": the name of a state's group and of its file.
+std::string run_file_state_name(int index) {
+  char name[16];
+  std::snprintf(name, sizeof name, "%05d", index);
+  return name;
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -189,17 +209,25 @@ TEST_F(RunFileTest, ThreeStatesRoundTripBitwise) {
 TEST_F(RunFileTest, ZeroContactsAndEmptyScene) {
   const std::string file = path("empty.h5");
   RunFile::create(file, "");
-  const StateRecord none = make_record(7, 10, 0), nothing = make_record(8, 0, 0);
+  const StateRecord none = make_record(7, 10, 0), single = make_record(8, 1, 0);
   RunFile::append(file, none, {});
-  RunFile::append(file, nothing, make_rows(8));
+  RunFile::append(file, single, make_rows(8));
   ASSERT_EQ(RunFile::state_count(file), 2);
   const StateRecord back = RunFile::read_state(file, 0);
   EXPECT_EQ(back.state.contacts.size(), 0);
   EXPECT_EQ(back.state.particles.size(), 10);
   expect_same(back, none);
-  expect_same(RunFile::read_state(file, 1), nothing);
+  expect_same(RunFile::read_state(file, 1), single);
   expect_rows(RunFile::read_timeseries(file), make_rows(8));
   EXPECT_EQ(RunFile::scene_text(file), "");
+  // A state without a disk is what a reader calls damaged: never written.
+  try {
+    RunFile::append(file, make_record(9, 0, 0), {});
+    ADD_FAILURE() << "a state without a disk was saved";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no disk"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(RunFile::state_count(file), 2);
 }
 
 TEST_F(RunFileTest, CreateRefusesAnExistingPath) {
@@ -265,6 +293,86 @@ TEST_F(RunFileTest, MissingNonHdf5AndForeignFilesAreReportedClearly) {
   ASSERT_GE(f, 0);
   H5Fclose(f);
   expect_error([&] { RunFile::scene_text(foreign); }, foreign, "not a cohdem run file");
+}
+
+// Overwrites element 0 of dataset `name` of state 0's file in place, as a damaged disk would.
+template <class T>
+void damage_state_dataset(const std::string& file, const std::string& name, T value, hid_t type) {
+  const hid_t f = H5Fopen((file + ".states/00000.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  const hsize_t start = 0, count = 1;
+  const hid_t fs = H5Dget_space(d), ms = H5Screate_simple(1, &count, nullptr);
+  H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+  EXPECT_GE(H5Dwrite(d, type, ms, fs, H5P_DEFAULT, &value), 0);
+  H5Sclose(ms);
+  H5Sclose(fs);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+// Loaded arrays are checked before use: a damaged value is reported, naming the dataset, the
+// element and the state, never handed to a simulation, an analysis or a picture.
+TEST_F(RunFileTest, DamagedStatesAreReportedNamingTheValue) {
+  struct Case {
+    const char* dataset;
+    double real;
+    int integer;
+    const char* words;
+  };
+  const Case cases[] = {
+      {"contacts/j", 0, 1000000, "contacts.j[0] = 1000000 is outside [0, 20)"},
+      {"contacts/i", 0, -5, "contacts.i[0] = -5 is outside [0, 20)"},
+      {"particles/mass", 0.0, 0, "particles.mass[0] = 0 is not positive"},
+      {"particles/diameter", -1.0, 0, "particles.diameter[0] = -1 is not positive"},
+      {"particles/sx", std::nan(""), 0, "particles.sx[0] = nan is not finite"},
+      {"particles/sy", 1.5, 0, "particles.sy[0] = 1.5 is outside [0, 1)"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.dataset);
+    const std::string file = path(std::string("damaged_") + std::to_string(&c - cases) + ".h5");
+    RunFile::create(file, kScene);
+    RunFile::append(file, make_record(3, 20, 30), make_rows(3));
+    if (std::string(c.dataset).rfind("contacts/", 0) == 0)
+      damage_state_dataset(file, c.dataset, c.integer, H5T_NATIVE_INT);
+    else
+      damage_state_dataset(file, c.dataset, c.real, H5T_NATIVE_DOUBLE);
+    expect_error([&] { RunFile::read_state(file, 0); }, file, std::string("state 00000 is damaged: ") + c.words);
+    EXPECT_EQ(RunFile::read_records(file).size(), 1u);  // the attributes are intact
+  }
+}
+
+// A run file moved without its folder of states says which file is missing.
+TEST_F(RunFileTest, MissingStateFileIsNamed) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  RunFile::append(file, make_record(1, 20, 10), make_rows(1));
+  // Renamed, it still finds its states: the links name the folder, which kept its name.
+  const std::string renamed = path("renamed.h5");
+  fs::rename(file, renamed);
+  expect_same(RunFile::read_state(renamed, 0), make_record(1, 20, 10));
+  fs::rename(renamed, file);
+  fs::remove_all(file + ".states");
+  expect_error([&] { RunFile::read_state(file, 0); }, file, "run.h5.states/00000.h5, which is missing");
+  expect_error([&] { RunFile::read_timeseries(file); }, file, "which is missing");
+}
+
+// An append writes the new state's file and a small run file: the files of the earlier states
+// are not touched, and the run file grows by a link per state, whatever the states' size.
+TEST_F(RunFileTest, AppendWritesTheNewStateOnly) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  std::vector<std::string> saved;  // each state file's bytes right after its append
+  std::uintmax_t first_size = 0;
+  for (int k = 0; k < 12; ++k) {
+    RunFile::append(file, make_record(k, 2000, 3000), make_rows(k));
+    saved.push_back(bytes_of(file + ".states/" + run_file_state_name(k) + ".h5"));
+    if (k == 0) first_size = fs::file_size(file);
+  }
+  for (int k = 0; k < 12; ++k) EXPECT_EQ(bytes_of(file + ".states/" + run_file_state_name(k) + ".h5"), saved[k]) << k;
+  EXPECT_LT(fs::file_size(file) - first_size, 11u * 1024u);  // under 1 KiB a state
+  EXPECT_LT(fs::file_size(file), saved[0].size() / 10);
 }
 
 TEST_F(RunFileTest, TruncatedFileIsReportedClearly) {
@@ -345,20 +453,44 @@ TEST_F(RunFileTest, StaleTmpFromAnInterruptedAppendIsReplaced) {
   expect_same(RunFile::read_state(file, 0), make_record(1, 20, 10));
 }
 
+// The leftovers of an append cut short, replaced by a marker that the next append must
+// overwrite or ignore: partly written files (*.tmp, of the run file or of a state) and state
+// files that no link reaches yet (killed between the state's rename and the run file's).
+int mark_leftovers(const std::string& file, int states, const std::string& marker) {
+  int found = 0;
+  std::vector<std::string> tmps;
+  if (fs::exists(file + ".tmp")) tmps.push_back(file + ".tmp");
+  const std::string folder = file + ".states";
+  if (fs::exists(folder))
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      const std::string name = entry.path().filename().string();
+      if (entry.path().extension() == ".tmp")
+        tmps.push_back(entry.path().string());
+      else if (std::stoi(name) >= states)
+        ++found;  // an orphan state file
+    }
+  for (const std::string& tmp : tmps)
+    if (bytes_of(tmp) != marker) {
+      ++found;
+      write_bytes(tmp, marker);
+    }
+  return found;
+}
+
 // A child appends large states forever, reporting each completed append through a pipe; the
 // parent kills it with SIGKILL after a random delay. Every state reported (and possibly the one
-// in flight, if its rename happened) must be in the file and intact. Rounds go on until several
-// kills have hit an append in progress (a .tmp was left behind) and at least one append has
-// completed (on a loaded machine an append and its fsyncs can take tens of milliseconds).
+// in flight, if its link was made) must be in the file and bitwise intact. Rounds go on until 20
+// kills have hit an append in progress (leftovers found) and at least one append has completed
+// (on a loaded machine an append and its fsyncs can take tens of milliseconds).
 TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
-  constexpr int kParticles = 3000, kContacts = 4000;
+  constexpr int kParticles = 3000, kContacts = 4000, kKillsDuringAppend = 20;
   const std::string kStale = "stale remains of a killed append";
   const std::string file = path("run.h5");
   RunFile::create(file, kScene);
   std::mt19937 rng(2024);
-  std::uniform_int_distribution<int> delay_ms(2, 80);
+  std::uniform_int_distribution<int> delay_ms(2, 60);
   int committed = 0, mid_append = 0, rounds = 0;
-  for (; rounds < 60 && (rounds < 8 || mid_append < 4 || committed == 0); ++rounds) {
+  for (; rounds < 200 && (mid_append < kKillsDuringAppend || committed == 0); ++rounds) {
     int fds[2];
     ASSERT_EQ(::pipe(fds), 0);
     const int first = committed;
@@ -387,14 +519,11 @@ TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
     int done = 0;
     while (::read(fds[0], &done, sizeof done) == sizeof done) committed = done;
     ::close(fds[0]);
-    // A .tmp other than the marker left by the previous round: this kill hit an append. The
-    // marker stays as a stale .tmp that the next append must overwrite.
-    if (fs::exists(file + ".tmp") && bytes_of(file + ".tmp") != kStale) ++mid_append;
-    if (fs::exists(file + ".tmp")) write_bytes(file + ".tmp", kStale);
 
     const int n = RunFile::state_count(file);
     ASSERT_GE(n, committed);
-    ASSERT_LE(n, committed + 1);  // the one in flight, if killed between rename and report
+    ASSERT_LE(n, committed + 1);  // the one in flight, if killed between its link and the report
+    if (mark_leftovers(file, n, kStale) > 0) ++mid_append;
     committed = n;
     for (int k = first; k < n; ++k) {
       SCOPED_TRACE(k);
@@ -410,7 +539,7 @@ TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
     if (HasFatalFailure()) return;
   }
   std::printf("[          ] %d rounds, %d states, %d kills during an append\n", rounds, committed, mid_append);
-  EXPECT_GE(mid_append, 4);
+  EXPECT_GE(mid_append, kKillsDuringAppend);
   EXPECT_GT(committed, 0);
 }
 

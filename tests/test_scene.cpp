@@ -180,6 +180,40 @@ TEST(Scene, FewestDisksFollowTheNeighborCutoff) {
       10);
 }
 
+TEST(Scene, FolderIsNoScene) {
+  try {
+    load_scene("/tmp");
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'/tmp' is a folder"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scene, EndlessInputIsNoScene) {
+  try {
+    load_scene("/dev/zero");
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'/dev/zero' is larger than 16 MiB"), std::string::npos) << e.what();
+  }
+}
+
+// Extreme but legal scenes: any consistent unit system, the stiffest and softest materials the
+// extremes study runs (scripts/extremes.sh), and the bounds' own values.
+TEST(Scene, LegalExtremesParse) {
+  const Scene si = parse_scene(
+      "[material]\nK_N = 1e3\nF0 = 1e-5\nD0 = 1e-7\n[grains]\nd_max = 1e-4\nd_min = 5e-5\nmass_max = 1e-9\n"
+      "[program]\nP = 1e-2\n",
+      "t.toml");
+  EXPECT_DOUBLE_EQ(si.inertial_time(), std::sqrt(1e-4 * 1e-9 / 1e-5));
+  EXPECT_NO_THROW(parse_scene("[material]\nK_N = 1e7\n[program]\nP_star = 0.1\nmax_time = 5\n", "t.toml"));
+  EXPECT_NO_THROW(parse_scene("[material]\nK_N = 1e3\n[numerics]\ndt_fraction = 0.2\n" + kProgram, "t.toml"));
+  EXPECT_NO_THROW(parse_scene("[material]\nF0 = 1.5e6\n" + kProgram, "t.toml"));
+  EXPECT_NO_THROW(parse_scene("[material]\nF0 = 0\n[program]\nP_over_KN = 1e-4\nP_over_KN_max = 15\n", "t.toml"));
+  EXPECT_NO_THROW(parse_scene("[output]\nrender_width = 64\n[analysis]\nmesh_per_a = 1024\n" + kProgram, "t.toml"));
+  EXPECT_NO_THROW(parse_scene("[sample]\ntype = [\"type1\", \"type2\"]\nsamples = 3\n" + kProgram, "t.toml"));
+}
+
 TEST(Scene, MissingFile) {
   try {
     load_scene("/nonexistent/scene.toml");
@@ -232,11 +266,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BoolForNumber", "[material]\nmu = true\n" + P, {"material.mu must be a number"}},
         BadInput{"FloatForInteger", "[sample]\nN = 1400.0\n" + P, {"sample.N must be an integer", "floating-point"}},
         BadInput{"NotFinite", "[material]\nmu = inf\n" + P, {"material.mu = inf", "finite"}},
-        BadInput{"NegativeKN", "[material]\nK_N = -1\n" + P, {"material.K_N = -1 is out of range", "(0, inf)"}},
-        BadInput{"ZeroKT", "[material]\nK_T = 0\n" + P, {"material.K_T = 0", "(0, inf)"}},
-        BadInput{"NegativeKR", "[material]\nK_R = -1\n" + P, {"material.K_R = -1", "[0, inf)"}},
+        BadInput{"NegativeKN", "[material]\nK_N = -1\n" + P, {"material.K_N = -1 is out of range", "[1e-100, 1e+100]"}},
+        BadInput{"ZeroKT", "[material]\nK_T = 0\n" + P, {"material.K_T = 0", "[1e-100, 1e+100]"}},
+        BadInput{"NegativeKR", "[material]\nK_R = -1\n" + P, {"material.K_R = -1", "0 or [1e-100, 1e+100]"}},
         BadInput{"NegativeMu", "[material]\nmu = -0.1\n" + P, {"material.mu = -0.1", "[0, inf)"}},
-        BadInput{"NegativeMuR", "[material]\nmu_R = -1\n" + P, {"material.mu_R = -1", "[0, inf)"}},
+        BadInput{"NegativeMuR", "[material]\nmu_R = -1\n" + P, {"material.mu_R = -1", "0 or [1e-100, 1e+100]"}},
         BadInput{"ENZero", "[material]\ne_N = 0\n" + P, {"material.e_N = 0", "(0, 1]"}},
         BadInput{"ENAboveOne", "[material]\ne_N = 1.5\n" + P, {"material.e_N = 1.5 is out of range: allowed (0, 1]"}},
         BadInput{"TangentialDampingAboveOne",
@@ -245,12 +279,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"NegativeRollingDamping",
                  "[material]\nrolling_damping = -0.1\n" + P,
                  {"material.rolling_damping = -0.1", "[0, 1]"}},
-        BadInput{"NegativeF0", "[material]\nF0 = -1\n" + P, {"material.F0 = -1", "[0, inf)"}},
-        BadInput{"ZeroD0WithAdhesion", "[material]\nD0 = 0\n" + P, {"material.D0 = 0", "(0, inf) when F0 > 0"}},
-        BadInput{"ZeroDmax", "[grains]\nd_max = 0\n" + P, {"grains.d_max = 0", "(0, inf)"}},
-        BadInput{"DminAboveDmax", "[grains]\nd_min = 1.5\n" + P, {"grains.d_min = 1.5", "(0, d_max = 1]"}},
-        BadInput{"ZeroDmin", "[grains]\nd_min = 0\n" + P, {"grains.d_min = 0", "(0, d_max"}},
-        BadInput{"ZeroMass", "[grains]\nmass_max = 0\n" + P, {"grains.mass_max = 0", "(0, inf)"}},
+        BadInput{"NegativeF0", "[material]\nF0 = -1\n" + P, {"material.F0 = -1", "0 or [1e-100, 1e+100]"}},
+        BadInput{"ZeroD0WithAdhesion", "[material]\nD0 = 0\n" + P, {"material.D0 = 0", "[1e-100, 1e+100] when F0 > 0"}},
+        BadInput{"ZeroDmax", "[grains]\nd_max = 0\n" + P, {"grains.d_max = 0", "[1e-100, 1e+100]"}},
+        BadInput{"DminAboveDmax",
+                 "[grains]\nd_min = 1.5\n" + P,
+                 {"grains.d_min = 1.5", "[1e-100 grains.d_max, grains.d_max = 1]"}},
+        BadInput{"ZeroDmin", "[grains]\nd_min = 0\n" + P, {"grains.d_min = 0", "[1e-100 grains.d_max"}},
+        BadInput{"ZeroMass", "[grains]\nmass_max = 0\n" + P, {"grains.mass_max = 0", "[1e-100, 1e+100]"}},
         BadInput{"NTooSmall", "[sample]\nN = 1\n" + P, {"sample.N = 1", "[2, 100000000]"}},
         BadInput{"NTooFewForTheCell",
                  "[sample]\nN = 3\n" + P,
@@ -338,7 +374,48 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ZeroTimeseriesEvery", "[output]\ntimeseries_every = 0\n" + P, {"output.timeseries_every = 0", "[1,"}},
         BadInput{"NegativeProgressSeconds",
                  "[output]\nprogress_seconds = -1\n" + P,
-                 {"output.progress_seconds = -1", "[0, inf)"}}),
+                 {"output.progress_seconds = -1", "[0, inf)"}},
+        // Magnitudes and the scales derived from several keys (docs/SCENES.md, "Derived scales").
+        BadInput{"HugeKN", "[material]\nK_N = 1e308\n" + P, {"material.K_N = 1e+308", "[1e-100, 1e+100]"}},
+        BadInput{"HugeF0", "[material]\nF0 = 1e300\n" + P, {"material.F0 = 1e+300", "0 or [1e-100, 1e+100]"}},
+        BadInput{"SubnormalDmin", "[grains]\nd_min = 5e-324\n" + P, {"grains.d_min", "[1e-100 grains.d_max"}},
+        BadInput{"F0BeyondKN",
+                 "[material]\nF0 = 1e7\n" + P,
+                 {"material.F0 = 10000000", "[0, 1.6e+06]", "at most 0.1 T0", "kappa = a K_N / F0"}},
+        BadInput{"SoftKN", "[material]\nK_N = 1e-3\n" + P, {"material.F0 = 1", "material.K_N = 0.001", "kappa"}},
+        BadInput{"HugeMaxTime",
+                 P + "max_time = 1e308\n",
+                 {"program.max_time = 1e+308", "time steps", "at most 1e+13 steps", "(0, 7.906e+08] T0"}},
+        BadInput{"SubnormalDtFraction",
+                 "[numerics]\ndt_fraction = 5e-324\n" + P,
+                 {"numerics.dt_fraction = 5e-324", "normal number above zero", "[1.265e-06, "}},
+        BadInput{"TinyDtFraction",
+                 "[numerics]\ndt_fraction = 1e-290\n" + P,
+                 {"program.max_time = 20000", "numerics.dt_fraction = 1e-290", "a numerics.dt_fraction of at least"}},
+        BadInput{"HugeSkin",
+                 "[numerics]\nskin = 1e308\n" + P,
+                 {"numerics.skin = 1e+308", "for these grains and D0", "sample.N is at most 100000000"}},
+        BadInput{"HugeD0", "[material]\nD0 = 1e4\n" + P, {"material.D0 = 10000", "for these grains and skin"}},
+        BadInput{"DuplicateType",
+                 "[sample]\ntype = [\"type1\", \"type2\", \"type1\"]\n" + P,
+                 {"sample.type lists \"type1\" twice", "sample.samples"}},
+        BadInput{"HugeAggregationTime",
+                 "[sample]\ntype = \"type2\"\naggregation_time = 1e308\n" + P,
+                 {"sample.aggregation_time = 1e+308", "at most 1e+13 steps"}},
+        BadInput{"HugeInertiaNumber",
+                 "[numerics]\ninertia_number = 1e3\n" + P,
+                 {"numerics.inertia_number = 1000", "in one time step", "at most 0.01"}},
+        BadInput{"CohesionlessTopBeyondT0",
+                 "[material]\nF0 = 0\n[program]\nP_over_KN = 1e-4\nP_over_KN_max = 100\n",
+                 {"program.P_over_KN_max = 100", "at most 16", "time steps"}},
+        BadInput{"TinyCellMass", "[numerics]\ncell_mass = 1e-320\n" + P, {"numerics.cell_mass", "at every pressure"}},
+        BadInput{
+            "HugeForceTolerance", "[equilibrium]\nforce = 1e308\n" + P, {"equilibrium.force = 1e+308", "(0, 1e+300]"}},
+        BadInput{"StiffTangential",
+                 "[material]\nK_T = 1e10\n" + P,
+                 {"numerics.dt_fraction = 0.05", "set by material.K_T = 1e+10"}},
+        BadInput{"NarrowRenderWidth", "[output]\nrender_width = 16\n" + P, {"output.render_width = 16", "[25, 16384]"}},
+        BadInput{"FineMesh", "[analysis]\nmesh_per_a = 1e4\n" + P, {"analysis.mesh_per_a = 10000", "(0, 1024]"}}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
-// Reader of the LAMMPS data files (atom_style sphere, 2D) of the peer benchmark states.
+// The peer benchmark's states: LAMMPS data files (atom_style sphere, 2D), read by the project's
+// reader (host/io/lammps_data_file.hpp) with the benchmark's masses.
 #include <string>
 
 #include "kernels/snapshot.hpp"

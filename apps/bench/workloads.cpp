@@ -1,14 +1,23 @@
 #include "bench/workloads.hpp"
 
 #include <cmath>
+#include <exception>
 #include <filesystem>
 
 namespace cohdem::app {
 namespace {
 
-// "" when `file` exists, else the message naming `option` and its value `n`.
+// "" when `file` exists and reads as a peer state, else the message naming `option` and its value
+// `n` (a measurement would otherwise fail in its worker process).
 std::string missing(const std::string& option, int n, const std::string& file, const std::string& data_dir) {
-  if (std::filesystem::is_regular_file(file)) return "";
+  if (std::filesystem::is_regular_file(file)) {
+    try {
+      read_lammps_data(file);
+      return "";
+    } catch (const std::exception& e) {
+      return option + " " + std::to_string(n) + ": the peer state " + file + " does not read: " + e.what();
+    }
+  }
   return option + " " + std::to_string(n) + ": no peer state " + file + " (--data '" + data_dir +
          "'; the states of N = 1400, 5600 and 10976 unpack from apps/bench/peers/lammps/data.tar.xz when CMake "
          "configures)";

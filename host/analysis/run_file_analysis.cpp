@@ -78,13 +78,13 @@ void write_fit(const Io& io, hid_t file, const ConsolidationFit& f) {
 
 void write_run_analysis(const std::string& path, const std::vector<std::pair<int, StateAnalysis>>& states,
                         const ConsolidationFit* fit, const std::string& pressure_name) {
-  rewrite_safely(path, "writing the analysis", [&](const Io& io, hid_t file) {
-    for (const auto& [index, analysis] : states) {
-      Handle state = open_state(io, file, index);
-      write_state_analysis(io, state, analysis, pressure_name);
-    }
-    if (fit) write_fit(io, file, *fit);
-  });
+  std::vector<int> indices;
+  for (const auto& entry : states) indices.push_back(entry.first);
+  std::size_t next = 0;  // states are edited in the order given
+  edit_run(
+      path, "writing the analysis", indices,
+      [&](const Io& io, hid_t state, int) { write_state_analysis(io, state, states[next++].second, pressure_name); },
+      fit ? RootEdit([&](const Io& io, hid_t file) { write_fit(io, file, *fit); }) : RootEdit());
 }
 
 }  // namespace cohdem

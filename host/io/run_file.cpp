@@ -14,7 +14,9 @@
 #include <utility>
 
 #include "host/io/run_file_hdf5.hpp"
+#include "host/io/safe_replace.hpp"
 #include "host/state/finite_watchdog.hpp"
+#include "host/state/state_checks.hpp"
 
 namespace cohdem {
 
@@ -44,7 +46,6 @@ constexpr std::pair<const char*, MeasureField> kMeasureFields[] = {
     {"max_dashpot_moment", &EquilibriumMeasures::max_dashpot_moment}};
 
 constexpr const char* kFormat = "cohdem-run";
-constexpr hsize_t kSeriesChunk = 1024;  // rows per chunk: 8 KiB, a few appends' worth
 
 void require_equal(std::size_t n, std::size_t m, const std::string& what) {
   if (n != m)
@@ -110,10 +111,8 @@ void check_finite(const StateRecord& r, const std::vector<TimeSeriesRow>& rows) 
                            " is not finite");
 }
 
-void write_state(const Io& io, hid_t file, const StateRecord& r) {
-  Handle states = open_group(io, file, "states");
-  const std::string name = state_name(count_states(io, file));
-  Handle g = create_group(io, states, name);
+// The state's attributes and arrays into the group `g` (the root of its state file).
+void write_state(const Io& io, hid_t g, const StateRecord& r) {
   const SystemState& s = r.state;
   const int equilibrated = r.equilibrated;
   const int criteria[4] = {r.criteria.force, r.criteria.moment, r.criteria.stress, r.criteria.kinetic};
@@ -141,146 +140,82 @@ void write_state(const Io& io, hid_t file, const StateRecord& r) {
   write_columns(io, contacts, s.contacts);
 }
 
-void append_rows(const Io& io, hid_t file, const std::vector<TimeSeriesRow>& rows) {
-  if (rows.empty()) return;
-  Handle series = open_group(io, file, "timeseries");
-  const hsize_t count = rows.size();
-  std::vector<double> column(count);
+// The time-series rows of the stage the state closes: one contiguous dataset per field.
+void write_rows(const Io& io, hid_t state, const std::vector<TimeSeriesRow>& rows) {
+  Handle series = create_group(io, state, "timeseries");
+  std::vector<double> column(rows.size());
   for (const auto& [field, member] : kSeriesFields) {
-    Handle d =
-        io.check(H5Dopen2(series, field, H5P_DEFAULT), H5Dclose, std::string("opening dataset timeseries/") + field);
-    const hsize_t start = length_of(io, d, field), total = start + count;
-    io.check(H5Dset_extent(d, &total), std::string("extending timeseries/") + field);
-    Handle fspace = io.check(H5Dget_space(d), H5Sclose, "extending the time series");
-    io.check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, &start, nullptr, &count, nullptr), "selecting the new rows");
-    Handle mspace = space(io, {count});
-    for (hsize_t k = 0; k < count; ++k) column[k] = rows[k].*member;
-    io.check(H5Dwrite(d, H5T_NATIVE_DOUBLE, mspace, fspace, H5P_DEFAULT, column.data()),
-             std::string("writing timeseries/") + field);
+    for (std::size_t k = 0; k < rows.size(); ++k) column[k] = rows[k].*member;
+    write_array(io, series, field, column);
   }
 }
 
-// Durability of the data (a file) or of a rename (its directory).
-void fsync_path(const std::string& path, bool directory) {
-  const int fd = ::open(path.c_str(), O_RDONLY | (directory ? O_DIRECTORY : 0));
-  if (fd < 0) fail(path, std::string("cannot open for fsync: ") + std::strerror(errno));
-  const int rc = ::fsync(fd);
-  const int err = errno;
-  ::close(fd);
-  if (rc != 0) fail(path, std::string("fsync failed: ") + std::strerror(err));
+std::vector<TimeSeriesRow> read_rows(const Io& io, hid_t series) {
+  std::vector<TimeSeriesRow> rows;
+  bool first = true;
+  for (const auto& [field, member] : kSeriesFields) {
+    const std::vector<double> column = read_array<double>(io, series, field);
+    if (first) rows.resize(column.size());
+    first = false;
+    if (column.size() != rows.size()) io.corrupt("time-series columns of unequal lengths");
+    for (std::size_t k = 0; k < column.size(); ++k) {
+      if (!std::isfinite(column[k])) io.corrupt("timeseries/" + std::string(field) + " holds a non-finite value");
+      rows[k].*member = column[k];
+    }
+  }
+  return rows;
 }
 
-std::string directory_of(const std::string& path) {
-  const fs::path dir = fs::path(path).parent_path();
-  return dir.empty() ? "." : dir.string();
-}
-
-// Writes the scene and the empty groups into a new file at `tmp`.
-void write_new_file(const Io& io, const std::string& scene_text) {
+Handle create_file(const Io& io) {
   Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
   io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
-  Handle file = io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "creating the file");
+  return io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "creating the file");
+}
+
+// Writes the scene and the empty group of states into a new file at `io.path`.
+void write_new_file(const Io& io, const std::string& scene_text) {
+  Handle file = create_file(io);
   const int version = RunFile::format_version;
   write_attr(io, file, "format", std::string(kFormat));
   write_attr(io, file, "format_version", &version);
   write_attr(io, file, "scene", scene_text);
   create_group(io, file, "states");
-  Handle series = create_group(io, file, "timeseries");
-  const hsize_t zero = 0, unlimited = H5S_UNLIMITED;
-  Handle s = io.check(H5Screate_simple(1, &zero, &unlimited), H5Sclose, "creating a dataspace");
-  Handle dcpl = io.check(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "creating dataset properties");
-  io.check(H5Pset_chunk(dcpl, 1, &kSeriesChunk), "creating dataset properties");
-  for (const auto& field : kSeriesFields)
-    io.check(H5Dcreate2(series, field.first, H5T_IEEE_F64LE, s, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
-             std::string("creating timeseries/") + field.first);
-  series.close();
   io.check(file.close(), "closing");
 }
 
-}  // namespace
-
-namespace run_file_detail {
-
-std::string state_name(int index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%05d", index);
-  return name;
-}
-
-// Opens `path` after checking that it is an HDF5 file of this format and version.
-Handle open_run(const Io& io, unsigned flags) {
-  init_hdf5();
-  std::error_code ec;
-  const bool exists = fs::exists(io.path, ec);
-  if (ec) fail(io.path, "cannot be read: " + ec.message());
-  if (!exists) fail(io.path, "no such file");
-  const htri_t is_hdf5 = H5Fis_hdf5(io.path.c_str());
-  if (is_hdf5 == 0) fail(io.path, "not a cohdem run file (not an HDF5 file)");
-  if (is_hdf5 < 0) fail(io.path, "cannot be read" + hdf5_detail());
-  // SEMI: closing the file fails if an object is still open, instead of silently leaving the
-  // file open (unflushed) until that object closes.
-  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
-  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
-  const hid_t id = H5Fopen(io.path.c_str(), flags, fapl);
-  if (id < 0) io.corrupt("cannot open");
-  Handle file(id, H5Fclose);
-  if (H5Aexists(file, "format") <= 0 || read_string_attr(io, file, "format") != kFormat)
-    fail(io.path, std::string("not a cohdem run file (no attribute format = \"") + kFormat + "\")");
-  const int version = read_attr<int>(io, file, "format_version");
-  // An older file is read, never extended: its states would mean other things than the new ones.
-  const bool writing = flags != H5F_ACC_RDONLY;
-  const int oldest = writing ? RunFile::format_version : RunFile::oldest_readable_version;
-  if (version < oldest || version > RunFile::format_version)
-    fail(io.path,
-         "unsupported format_version " + std::to_string(version) + " (this build " +
-             (writing ? "extends files of format " + std::to_string(RunFile::format_version)
-                      : "reads formats " + std::to_string(oldest) + " to " + std::to_string(RunFile::format_version)) +
-             (version < oldest ? "; run the scene again into a new directory)" : ")"));
-  return file;
-}
-
-int count_states(const Io& io, hid_t file) {
-  Handle states = open_group(io, file, "states");
-  H5G_info_t info;
-  if (H5Gget_info(states, &info) < 0) io.corrupt("reading group /states");
-  return int(info.nlinks);
-}
-
-Handle open_state(const Io& io, hid_t file, int index) {
-  const int n = count_states(io, file);
-  if (index < 0 || index >= n)
-    throw std::out_of_range(io.path + ": state index " + std::to_string(index) + " out of range (" +
-                            (n == 0 ? std::string("the file holds no state") : "valid: 0 to " + std::to_string(n - 1)) +
-                            ")");
-  Handle states = open_group(io, file, "states");
-  return open_group(io, states, state_name(index));
-}
-
-void rewrite_safely(const std::string& path, const std::string& what,
-                    const std::function<void(const Io&, hid_t)>& edit) {
-  open_run(Io{path}, H5F_ACC_RDONLY);  // a bad original is reported as such, not as a bad copy
-  const std::string tmp = path + ".tmp";
-  std::error_code ec;
-  try {
-    // A stale .tmp is the remains of an interrupted rewrite: overwrite it.
-    fs::copy_file(path, tmp, fs::copy_options::overwrite_existing);
+// The state file of state `index`, written aside and renamed into place (an orphan left by an
+// interrupted append, never linked, is replaced).
+void write_state_file(const std::string& run_path, int index, const StateRecord& record,
+                      const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli) {
+  const std::string folder = states_folder(run_path);
+  std::error_code ec, ignored;
+  const bool made = fs::create_directory(folder, ec);
+  if (!fs::is_directory(folder, ignored))
+    fail(folder, ec && ec != std::errc::file_exists
+                     ? "cannot be created: " + ec.message()
+                     : std::string("is not a folder (the run file keeps its states in it)"));
+  if (made) fsync_path(directory_of(folder), true);
+  write_aside_and_rename(state_file(run_path, index), [&](const std::string& tmp) {
     const Io io{tmp};
-    Handle file = open_run(io, H5F_ACC_RDWR);
-    edit(io, file);
+    Handle file = create_file(io);
+    write_state(io, file, record);
+    write_rows(io, file, rows);
+    if (moduli) write_moduli_group(io, file, *moduli);
     io.check(file.close(), "closing");
-    fsync_path(tmp, false);
-    fs::rename(tmp, path);
-  } catch (const std::out_of_range&) {
-    fs::remove(tmp, ec);
-    throw;
-  } catch (const std::exception& e) {
-    fs::remove(tmp, ec);
-    fail(path, what + " failed, file unchanged: " + e.what());
-  }
-  fsync_path(directory_of(path), true);
+  });
 }
 
-}  // namespace run_file_detail
+// Adds /states/NNNNN to the run file at `io.path`: an external link, relative to the run file's
+// folder, to the root of the state file of `run_path`.
+void link_state(const Io& io, hid_t file, const std::string& run_path, int index) {
+  Handle states = open_group(io, file, "states");
+  const std::string name = state_name(index);
+  const std::string target = fs::path(run_path).filename().string() + ".states/" + name + ".h5";
+  io.check(H5Lcreate_external(target.c_str(), "/", states, name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+           "linking state " + name);
+}
+
+}  // namespace
 
 void RunFile::create(const std::string& path, const std::string& scene_text) {
   init_hdf5();
@@ -319,12 +254,33 @@ void RunFile::append(const std::string& path, const StateRecord& record, const s
                      const ModuliResult* moduli) {
   check_record(record);
   check_finite(record, rows);
-  rewrite_safely(path, "append", [&](const Io& io, hid_t file) {
-    const int index = count_states(io, file);
-    write_state(io, file, record);
-    append_rows(io, file, rows);
-    if (moduli) write_moduli_group(io, open_state(io, file, index), *moduli);
-  });
+  // What a reader would refuse as damaged is never written.
+  if (const std::string problem = state_problem(record.state); !problem.empty())
+    throw std::invalid_argument("RunFile::append: state \"" + record.label + "\" refused, file unchanged: " + problem);
+  const Io io{path};
+  int index = 0;
+  {
+    Handle file = open_run(io, H5F_ACC_RDONLY);
+    const int version = format_of(io, file);
+    if (version != format_version)
+      fail(path, "format_version " + std::to_string(version) +
+                     " is read, never extended (this build appends to format " + std::to_string(format_version) +
+                     "; run the scene again into a new directory)");
+    index = count_states(io, file);
+  }
+  // The state's file first, then the link that makes it part of the run: a crash between the two
+  // leaves an orphan state file that no reader sees and the next append replaces.
+  try {
+    write_state_file(path, index, record, rows, moduli);
+    edit_copy_and_rename(path, [&](const std::string& tmp) {
+      const Io copy{tmp};
+      Handle file = open_run(copy, H5F_ACC_RDWR);
+      link_state(copy, file, path, index);
+      copy.check(file.close(), "closing");
+    });
+  } catch (const std::exception& e) {
+    fail(path, std::string("append failed, file unchanged: ") + e.what());
+  }
 }
 
 int RunFile::state_count(const std::string& path) {
@@ -335,8 +291,34 @@ int RunFile::state_count(const std::string& path) {
 
 namespace {
 
+// The first attribute of a record that no saved state can hold (every one is finite), or "".
+std::string record_problem(const StateRecord& r) {
+  const SystemState& s = r.state;
+  const std::pair<const char*, double> finite[] = {{"time", s.time},
+                                                   {"pressure", s.pressure},
+                                                   {"stage_time", r.stage_time},
+                                                   {"wall_seconds", r.wall_seconds},
+                                                   {"cell_rate[0]", s.cell.rate[0]},
+                                                   {"cell_rate[1]", s.cell.rate[1]},
+                                                   {"stress[0][0]", s.stress[0][0]},
+                                                   {"stress[0][1]", s.stress[0][1]},
+                                                   {"stress[1][0]", s.stress[1][0]},
+                                                   {"stress[1][1]", s.stress[1][1]},
+                                                   {"summary[0] (Phi)", r.summary.phi},
+                                                   {"summary[1] (z)", r.summary.z}};
+  for (const auto& [name, value] : finite)
+    if (!std::isfinite(value)) return name + std::string(" = ") + std::to_string(value) + " is not finite";
+  for (int a = 0; a < 2; ++a)
+    if (!(s.cell.length[a] > 0.0 && std::isfinite(s.cell.length[a])))
+      return "cell_length[" + std::to_string(a) + "] = " + std::to_string(s.cell.length[a]) +
+             " is not positive and finite";
+  if (s.step < 0) return "step = " + std::to_string(s.step) + " is negative";
+  if (r.stage < -1) return "stage = " + std::to_string(r.stage) + " is below -1";
+  return {};
+}
+
 // The attributes of a state group: everything of its record but the arrays.
-void read_record_attributes(const Io& io, hid_t g, StateRecord& r) {
+void read_record_attributes(const Io& io, hid_t g, int index, StateRecord& r) {
   SystemState& s = r.state;
   r.label = read_string_attr(io, g, "label");
   r.branch = branch_of_label(r.label);
@@ -358,6 +340,8 @@ void read_record_attributes(const Io& io, hid_t g, StateRecord& r) {
   read_attr(io, g, "stress", &s.stress[0][0], 4);
   for (const auto& [name, field] : kMeasureFields)
     if (H5Aexists(g, name) > 0) r.measures.*field = read_attr<double>(io, g, name);
+  if (const std::string problem = record_problem(r); !problem.empty())
+    unreadable(io.path, "state " + state_name(index) + " is damaged: " + problem);
 }
 
 }  // namespace
@@ -368,11 +352,13 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   Handle g = open_state(io, file, index);
   const std::string name = state_name(index);
   StateRecord r;
-  read_record_attributes(io, g, r);
+  read_record_attributes(io, g, index, r);
   SystemState& s = r.state;
-
   s.particles = read_columns<ParticleSnapshot>(io, open_group(io, g, "particles"), "state " + name + ": particle");
   s.contacts = read_columns<ContactSnapshot>(io, open_group(io, g, "contacts"), "state " + name + ": contact");
+  // Nothing damaged reaches a simulation, an analysis or a picture.
+  if (const std::string problem = state_problem(s); !problem.empty())
+    unreadable(path, "state " + name + " is damaged: " + problem);
   return r;
 }
 
@@ -380,27 +366,21 @@ std::vector<StateRecord> RunFile::read_records(const std::string& path) {
   const Io io{path};
   Handle file = open_run(io, H5F_ACC_RDONLY);
   const int n = count_states(io, file);
-  Handle states = open_group(io, file, "states");
   std::vector<StateRecord> out(n);
-  for (int k = 0; k < n; ++k) {
-    Handle g = open_group(io, states, state_name(k));
-    read_record_attributes(io, g, out[k]);
-  }
+  for (int k = 0; k < n; ++k) read_record_attributes(io, open_state(io, file, k), k, out[k]);
   return out;
 }
 
 std::vector<TimeSeriesRow> RunFile::read_timeseries(const std::string& path) {
   const Io io{path};
   Handle file = open_run(io, H5F_ACC_RDONLY);
-  Handle series = open_group(io, file, "timeseries");
+  if (format_of(io, file) < 4) return read_rows(io, open_group(io, file, "timeseries"));
+  // Format 4: each state holds the rows of its stage; the series is their concatenation.
   std::vector<TimeSeriesRow> rows;
-  bool first = true;
-  for (const auto& [field, member] : kSeriesFields) {
-    const std::vector<double> column = read_array<double>(io, series, field);
-    if (first) rows.resize(column.size());
-    first = false;
-    if (column.size() != rows.size()) io.corrupt("time-series columns of unequal lengths");
-    for (std::size_t k = 0; k < column.size(); ++k) rows[k].*member = column[k];
+  const int n = count_states(io, file);
+  for (int k = 0; k < n; ++k) {
+    const std::vector<TimeSeriesRow> more = read_rows(io, open_group(io, open_state(io, file, k), "timeseries"));
+    rows.insert(rows.end(), more.begin(), more.end());
   }
   return rows;
 }

@@ -2,8 +2,12 @@
 // The run file: one HDF5 file per run holding the scene text, every saved state (restartable
 // and analysable) and the time series of the cell and energy. Layout: docs/FILE_FORMAT.md.
 //
+// Format 4 keeps each state in a file of its own (PATH.states/NNNNN.h5), linked from the run
+// file, so that an append writes the new state and a small run file, whatever the states before.
+//
 // Single writer: one process appends to a given file at a time. Readers never see a partly
-// written file, because every write goes to a copy that is renamed over the original.
+// written file, because every file is written aside and renamed over the original.
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,22 +17,33 @@
 
 namespace cohdem {
 
-// Every function throws std::runtime_error naming the path and the problem when the file is
-// missing, not a cohdem run file, truncated or corrupt, or cannot be written.
+// A file that cannot be read as a run file: missing, not a cohdem run file, of a format this build
+// does not read, truncated, corrupt, or holding a damaged state. The message names the path and
+// the problem (the dataset and element, for a damaged value).
+class DamagedRunFile : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Every function throws DamagedRunFile when the file cannot be read, and std::runtime_error naming
+// the path and the problem when it cannot be written.
 class RunFile {
  public:
+  // Format 4: each state, with the time-series rows of its stage, in a state file of its own.
   // Format 3: contacts/normal_force is the static normal force (format 2 stored the total, with
-  // the normal dashpot) and states carry their EquilibriumMeasures. Format 2 files are read.
-  static constexpr int format_version = 3;
+  // the normal dashpot) and states carry their EquilibriumMeasures. Formats 2 and 3 are read;
+  // results (moduli, analysis) are still stored into format 3.
+  static constexpr int format_version = 4;
   static constexpr int oldest_readable_version = 2;
 
   // Creates a new run file holding the scene text and no state. Never overwrites: throws if
   // the path exists.
   static void create(const std::string& path, const std::string& scene_text);
 
-  // Appends one state and the time-series rows since the previous append. Crash-safe: writes a
-  // copy (path + ".tmp"), fsyncs it, renames it over the original, so a crash at any moment
-  // leaves the previous file and every state already saved intact. Throws
+  // Appends one state and the time-series rows since the previous append. Crash-safe: writes the
+  // state's file aside, fsyncs it and renames it into place, then links it into a copy of the run
+  // file renamed over the original, so a crash at any moment leaves every state already saved
+  // intact, and the new one either linked whole or not at all. Throws
   // std::invalid_argument (file untouched) when the record's arrays have unequal lengths, and
   // NumericalFailure (finite_watchdog.hpp; file untouched) when the state or a row holds a NaN
   // or an infinity: nothing non-finite is ever saved.
@@ -37,7 +52,8 @@ class RunFile {
                      const ModuliResult* moduli = nullptr);
 
   static int state_count(const std::string& path);
-  // Throws std::out_of_range, with the valid range in the message, on a bad index.
+  // Throws std::out_of_range, with the valid range in the message, on a bad index, and
+  // std::runtime_error naming the first problem of a damaged state (state_checks.hpp).
   static StateRecord read_state(const std::string& path, int index);
   // Every state's record without its particle and contact arrays (labels, flags, summaries,
   // cell, stress): cheap, for tables.
@@ -46,7 +62,8 @@ class RunFile {
   static std::string scene_text(const std::string& path);
 
   // The moduli of the given states, each stored in its state's group (replacing earlier ones),
-  // in one crash-safe rewrite like append. Throws std::out_of_range on a bad index, file untouched.
+  // each state's file rewritten crash-safely (run_file_hdf5.hpp, edit_run). Throws
+  // std::out_of_range on a bad index, nothing written.
   static void write_moduli(const std::string& path, const std::vector<std::pair<int, ModuliResult>>& moduli);
   static bool has_moduli(const std::string& path, int index);
   // Throws std::runtime_error when the state has none.

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "host/io/run_file.hpp"
 #include "host/state/moduli_result.hpp"
 
 namespace cohdem::run_file_detail {
@@ -18,9 +19,18 @@ namespace cohdem::run_file_detail {
   throw std::runtime_error(path + ": " + what);
 }
 
+// A file that cannot be read as a run file (missing, foreign, damaged): bad input, not a failure
+// of the program.
+[[noreturn]] inline void unreadable(const std::string& path, const std::string& what) {
+  throw DamagedRunFile(path + ": " + what);
+}
+
 // HDF5's own printing is off: its message reaches the user through our exception instead.
+// HDF5's exit handler is off too: it closes again every file whose close failed (a full disk)
+// and crashed doing so; every file is closed explicitly, and a file that failed is discarded.
 inline void init_hdf5() {
   static const bool once = [] {
+    H5dont_atexit();
     H5open();
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     return true;
@@ -38,6 +48,8 @@ inline std::string hdf5_detail() {
         return 0;
       },
       &detail);
+  for (char& c : detail)
+    if (c == '\n') c = ' ';  // HDF5's write errors carry a ctime() line
   return detail.empty() ? std::string() : " (" + detail + ")";
 }
 
@@ -70,7 +82,7 @@ struct Io {
     if (rc < 0) fail(path, what + hdf5_detail());
   }
   [[noreturn]] void corrupt(const std::string& what) const {
-    fail(path, "truncated or corrupt HDF5 file: " + what + hdf5_detail());
+    unreadable(path, "truncated or corrupt HDF5 file: " + what + hdf5_detail());
   }
 };
 
@@ -202,27 +214,50 @@ template <class T>
 std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
   if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) io.corrupt("missing dataset '" + name + "'");
   Handle d = io.check(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
-  std::vector<T> v(length_of(io, d, name));
+  const hsize_t n = length_of(io, d, name);
+  // A damaged dataspace can claim any length: the data must be in the file before it is read
+  // (HDF5 would return fill values for storage never written).
+  Handle type = io.check(H5Dget_type(d), H5Tclose, "reading dataset " + name);
+  const hsize_t stored = H5Dget_storage_size(d), width = H5Tget_size(type);
+  if (n > 0 && (width == 0 || n > stored / width))
+    io.corrupt("dataset '" + name + "' claims " + std::to_string(n) + " values of " + std::to_string(width) +
+               " bytes but holds " + std::to_string(stored) + " bytes");
+  std::vector<T> v(n);
   if (!v.empty() && H5Dread(d, Types<T>::mem(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     io.corrupt("reading dataset '" + name + "'");
   return v;
 }
 
-// --- shared by the parts of the run file (run_file.cpp) --------------------------------------
+// --- shared by the parts of the run file (run_file*.cpp, analysis/run_file_analysis.cpp) ------
 
 // "00042": the name of state 42's group under /states.
 std::string state_name(int index);
-// Opens `path` after checking that it is a cohdem run file of this build's format version.
+// Format 4 keeps each state in a file of its own, PATH.states/NNNNN.h5, reached from the run file's
+// /states/NNNNN by an external link (relative to the run file's folder).
+std::string states_folder(const std::string& run_path);
+std::string state_file(const std::string& run_path, int index);
+// Opens `path` after checking that it is a cohdem run file this build reads (H5F_ACC_RDONLY) or
+// edits (H5F_ACC_RDWR: formats 3 and 4; only format 4 is appended to).
 Handle open_run(const Io& io, unsigned flags);
+int format_of(const Io& io, hid_t file);
 int count_states(const Io& io, hid_t file);
-// The group of state `index`; throws std::out_of_range, with the valid range, on a bad index.
+// The group of state `index` (in format 4, the root of its state file); throws std::out_of_range,
+// with the valid range, on a bad index, and names the state file when it is missing.
 Handle open_state(const Io& io, hid_t file, int index);
+// The path of the file that the link of state `index` (format 4) names.
+std::string linked_state_file(const Io& io, hid_t file, int index);
 // Writes `moduli` as the moduli group of the state group `state` (replacing an earlier one).
 void write_moduli_group(const Io& io, hid_t state, const ModuliResult& moduli);
-// Applies `edit` to a copy of the file and renames the copy over it (crash-safe: a failure or a
-// crash leaves the original intact). `what` names the operation in the error; a bad state index
-// (std::out_of_range) is rethrown as it is.
-void rewrite_safely(const std::string& path, const std::string& what,
-                    const std::function<void(const Io&, hid_t)>& edit);
+
+// Edits the groups of the given states, then (when given) the root of the run file, each file
+// crash-safely (safe_replace.hpp): in format 4 each state's file is edited aside and renamed
+// over it, then the run file; format 3 holds its states in the run file, rewritten once. A bad
+// index throws std::out_of_range before anything is written; any other failure throws
+// std::runtime_error naming `what` and the state at which it failed (the states before it keep
+// their edit, each whole).
+using StateEdit = std::function<void(const Io&, hid_t state, int index)>;
+using RootEdit = std::function<void(const Io&, hid_t file)>;
+void edit_run(const std::string& path, const std::string& what, const std::vector<int>& states,
+              const StateEdit& edit_state, const RootEdit& edit_root = nullptr);
 
 }  // namespace cohdem::run_file_detail

@@ -1,5 +1,8 @@
 // The moduli group of a state in the run file (docs/FILE_FORMAT.md): /states/NNNNN/moduli.
+#include <cmath>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "host/io/run_file.hpp"
 #include "host/io/run_file_hdf5.hpp"
@@ -44,6 +47,32 @@ constexpr std::pair<const char*, Increments> kIncrements[] = {{"dF_N", &ModuliRe
                                                               {"dGamma", &ModuliResult::dgamma},
                                                               {"energy", &ModuliResult::energy}};
 
+// The number of interacting pairs of the state, which the moduli's pair indices refer to.
+int contact_count(const Io& io, hid_t state) {
+  Handle contacts = open_group(io, state, "contacts");
+  Handle i = io.check(H5Dopen2(contacts, "i", H5P_DEFAULT), H5Dclose, "opening dataset contacts/i");
+  return int(length_of(io, i, "i"));
+}
+
+// The first problem of stored moduli that would send a reader out of its arrays, or "".
+std::string moduli_problem(const ModuliResult& m, int contacts) {
+  for (const auto& [name, indices] :
+       {std::pair<const char*, const std::vector<int>*>{"pairs", &m.pairs}, {"threshold_pairs", &m.threshold_pairs}})
+    for (std::size_t k = 0; k < indices->size(); ++k)
+      if ((*indices)[k] < 0 || (*indices)[k] >= contacts)
+        return std::string(name) + "[" + std::to_string(k) + "] = " + std::to_string((*indices)[k]) +
+               " is outside [0, " + std::to_string(contacts) + ")";
+  for (const auto& [name, member] : kIncrements) {
+    const std::vector<double>& values = m.*member;
+    if (values.size() != m.pairs.size())
+      return std::string(name) + " holds " + std::to_string(values.size()) + " values and pairs " +
+             std::to_string(m.pairs.size());
+    for (std::size_t k = 0; k < values.size(); ++k)
+      if (!std::isfinite(values[k])) return std::string(name) + "[" + std::to_string(k) + "] is not finite";
+  }
+  return {};
+}
+
 }  // namespace
 
 void run_file_detail::write_moduli_group(const Io& io, hid_t state, const ModuliResult& m) {
@@ -65,9 +94,11 @@ void run_file_detail::write_moduli_group(const Io& io, hid_t state, const Moduli
 }
 
 void RunFile::write_moduli(const std::string& path, const std::vector<std::pair<int, ModuliResult>>& moduli) {
-  rewrite_safely(path, "writing moduli", [&](const Io& io, hid_t file) {
-    for (const auto& [index, m] : moduli) write_moduli_group(io, open_state(io, file, index), m);
-  });
+  std::vector<int> states;
+  for (const auto& entry : moduli) states.push_back(entry.first);
+  std::size_t next = 0;  // states are edited in the order given
+  edit_run(path, "writing moduli", states,
+           [&](const Io& io, hid_t state, int) { write_moduli_group(io, state, moduli[next++].second); });
 }
 
 bool RunFile::has_moduli(const std::string& path, int index) {
@@ -94,6 +125,8 @@ ModuliResult RunFile::read_moduli(const std::string& path, int index) {
   m.threshold_pairs = read_array<int>(io, g, "threshold_pairs");
   m.pairs = read_array<int>(io, g, "pairs");
   for (const auto& [name, member] : kIncrements) m.*member = read_array<double>(io, g, name);
+  if (const std::string problem = moduli_problem(m, contact_count(io, state)); !problem.empty())
+    unreadable(path, "state " + state_name(index) + " is damaged: moduli/" + problem);
   return m;
 }
 

@@ -47,6 +47,11 @@ Layout layout_of(const SystemState& st, const NetworkStyle& style, Picture& p) {
   lay.margin = std::round(lay.text_px);
   lay.band = std::round(3.2 * lay.text_px);
   const double cell_w = style.width_px - 2 * lay.margin;
+  if (cell_w < 1)
+    throw std::invalid_argument("render: image width " + std::to_string(style.width_px) +
+                                " leaves no room for the cell between its margins of " +
+                                std::to_string(int(lay.margin)) + " pixels: give at least " +
+                                std::to_string(int(2 * lay.margin) + 1));
   const double cell_h = std::round(cell_w * lay.l[1] / lay.l[0]);
   p.width = style.width_px;
   p.height = int(cell_h + 2 * lay.margin + lay.band);

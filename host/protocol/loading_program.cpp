@@ -53,7 +53,8 @@ std::vector<Stage> sample_plan(const Scene& scene, SampleType type) {
     return s;
   };
   std::vector<Stage> plan;
-  plan.push_back(Stage{Stage::Kind::fluid, 0.0, Branch::preparation, "hard-disk fluid"});
+  plan.push_back(Stage{Stage::Kind::fluid, 0.0, Branch::preparation,
+                       scene.sample.from.empty() ? "hard-disk fluid" : "from LAMMPS data"});
   if (type == SampleType::type2) {
     plan.push_back(Stage{Stage::Kind::aggregate, 0.0, Branch::preparation, "aggregated"});
     if (prog.pressure > 0) plan.push_back(relax(0.0, Branch::preparation));

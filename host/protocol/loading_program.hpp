@@ -12,7 +12,7 @@ namespace cohdem {
 
 struct Stage {
   enum class Kind {
-    fluid,      // the hard-disk fluid at Phi_I, at rest
+    fluid,      // the hard-disk fluid at Phi_I, at rest (or the disks of `[sample] from`)
     aggregate,  // type 2: Maxwell velocities, fixed cell, until one cluster
     relax,      // stress control at `pressure` until equilibrium
   };

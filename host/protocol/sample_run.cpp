@@ -12,6 +12,7 @@
 #include "host/dynamics/simulation.hpp"
 #include "host/io/run_file.hpp"
 #include "host/protocol/preparation.hpp"
+#include "host/protocol/sample_file.hpp"
 #include "host/state/finite_watchdog.hpp"
 #include "host/state/state_summary.hpp"
 #include "kernels/neighbor_list.hpp"
@@ -171,9 +172,10 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       switch (stage.kind) {
         case Stage::Kind::fluid: {
           const auto t0 = Clock::now();
-          rec = make_record(
-              scene, stage, k,
-              hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi, id.seed, scene.sample.mc_sweeps));
+          rec = make_record(scene, stage, k,
+                            scene.sample.from.empty() ? hard_disk_fluid(scene.grains, scene.sample.n, scene.sample.phi,
+                                                                        id.seed, scene.sample.mc_sweeps)
+                                                      : sample_from_file(scene));
           rec.equilibrated = true;
           rec.wall_seconds = seconds_since(t0);
           break;

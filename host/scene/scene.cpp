@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -18,6 +19,10 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kHexagonalPacking = 0.9069;  // pi / (2 sqrt 3): no disk packing is denser
+// Dimensional values are 0 (where allowed) or of a magnitude in [1e-100, 1e100]: the products of
+// a few of them (areas, masses, stiffness ratios, time scales) then stay finite and non-zero.
+constexpr double kMaxMagnitude = 1e100;
+constexpr int kMaxDisks = 100000000;
 
 // Unset stiffnesses (negative) resolve to the model's defaults (docs/MODEL.md section 3); shared by parse and the
 // derived quantities so a hand-built MaterialSpec behaves like a parsed one.
@@ -29,6 +34,38 @@ double damping_ratio(double e_n) {
   if (e_n >= 1) return 0.0;  // elastic: no dashpot (and no -0.0)
   const double l = std::log(e_n);
   return -l / std::sqrt(kPi * kPi + l * l);
+}
+
+// Modes of one contact between two of the lightest disks (m, I = m d_min^2 / 8, R = d_min / 2):
+// normal, tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling, each with
+// the damping ratio of its dashpot; divided by sqrt(3) for up to ~6 contacts per disk. The
+// critical step of velocity Verlet with a dashpot fed the half-step velocity (the tangential
+// and rolling ones) is 2 (sqrt(1 + zeta^2) - zeta) / omega. The normal dashpot reads the velocity
+// predicted at the end of the step, v + dt a: the amplification matrix then has the real
+// eigenvalue -1 at (omega dt)^2 + 8 zeta (omega dt) = 4, i.e. zeta counts twice. The frequencies
+// are taken in units of sqrt(K_N / m), so that only ratios of the stiffnesses enter.
+struct StabilityEstimate {
+  double fraction;  // in units of sqrt(m_min / K_N)
+  const char* key;  // the key of the mode that sets it
+};
+StabilityEstimate stability_estimate(const MaterialSpec& material, const GrainsSpec& grains) {
+  const double k_n = material.k_n;
+  auto critical = [](double omega, double zeta) { return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega; };
+  StabilityEstimate e{critical(std::sqrt(2.0), 2.0 * damping_ratio(material.e_n)), "material.K_N"};
+  // m / m_eff = 2 + 2 R^2 m / I = 6; alpha_t = 2 zeta_t sqrt(m_ij K_T) with m_ij = m / 2 acts on a
+  // mode of mass m / 6: its damping ratio is sqrt(3) zeta_t.
+  const double tangential =
+      critical(std::sqrt(6.0 * tangential_stiffness(material) / k_n), std::sqrt(3.0) * material.tangential_damping);
+  if (tangential < e.fraction) e = {tangential, "material.K_T"};
+  const double k_r = rolling_stiffness(material, grains);
+  if (material.mu_r > 0 && k_r > 0) {
+    // 2 K_R / I in units of K_N / m: 16 K_R / (K_N d_min^2).
+    const double rolling =
+        critical(std::sqrt(16.0 * (k_r / k_n) / (grains.d_min * grains.d_min)), material.rolling_damping);
+    if (rolling < e.fraction) e = {rolling, "material.K_R"};
+  }
+  e.fraction /= std::sqrt(3.0);
+  return e;
 }
 
 const char* type_name(const toml::node& n) {
@@ -168,6 +205,13 @@ class TableReader {
   void non_negative(const char* key, double& out) const {
     if (number(key, out)) require(out >= 0, key, out, "[0, inf)");
   }
+  // A dimensional value: a magnitude in [1e-100, 1e100], or 0 where zero_allowed.
+  void magnitude(const char* key, double& out, bool zero_allowed) const {
+    if (!number(key, out)) return;
+    const bool ok = (zero_allowed && out == 0) || (out >= 1 / kMaxMagnitude && out <= kMaxMagnitude);
+    require(ok, key, out, zero_allowed ? "0 or [1e-100, 1e+100]" : "[1e-100, 1e+100]",
+            "a dimensional value, of a magnitude whose products with the others stay finite");
+  }
 
  private:
   const toml::node* find(const char* key) const { return table_ ? table_->get(key) : nullptr; }
@@ -197,11 +241,11 @@ const toml::table* sub_table(const toml::table& root, const std::string& source,
 }
 
 void read_material(const TableReader& r, MaterialSpec& m) {
-  r.positive("K_N", m.k_n);
-  r.positive("K_T", m.k_t);
-  r.non_negative("K_R", m.k_r);
+  r.magnitude("K_N", m.k_n, false);
+  r.magnitude("K_T", m.k_t, false);
+  r.magnitude("K_R", m.k_r, true);
   r.non_negative("mu", m.mu);
-  r.non_negative("mu_R", m.mu_r);
+  r.magnitude("mu_R", m.mu_r, true);
   if (r.number("e_N", m.e_n)) r.require(m.e_n > 0 && m.e_n <= 1, "e_N", m.e_n, "(0, 1]");
   if (r.number("tangential_damping", m.tangential_damping)) {
     r.require(m.tangential_damping >= 0 && m.tangential_damping <= 1, "tangential_damping", m.tangential_damping,
@@ -210,16 +254,17 @@ void read_material(const TableReader& r, MaterialSpec& m) {
   if (r.number("rolling_damping", m.rolling_damping)) {
     r.require(m.rolling_damping >= 0 && m.rolling_damping <= 1, "rolling_damping", m.rolling_damping, "[0, 1]");
   }
-  r.non_negative("F0", m.f0);
-  if (r.number("D0", m.d0)) r.require(m.d0 >= 0, "D0", m.d0, "[0, inf)");
-  r.require(m.f0 == 0 || m.d0 > 0, "D0", m.d0, "(0, inf) when F0 > 0");
+  r.magnitude("F0", m.f0, true);
+  r.magnitude("D0", m.d0, true);
+  r.require(m.f0 == 0 || m.d0 > 0, "D0", m.d0, "[1e-100, 1e+100] when F0 > 0");
 }
 
 void read_grains(const TableReader& r, GrainsSpec& g) {
-  r.positive("d_max", g.d_max);
-  r.positive("mass_max", g.mass_max);
+  r.magnitude("d_max", g.d_max, false);
+  r.magnitude("mass_max", g.mass_max, false);
   r.number("d_min", g.d_min);
-  r.require(g.d_min > 0 && g.d_min <= g.d_max, "d_min", g.d_min, fmt::format("(0, d_max = {}]", g.d_max));
+  r.require(g.d_min >= g.d_max / kMaxMagnitude && g.d_min <= g.d_max, "d_min", g.d_min,
+            fmt::format("[1e-100 grains.d_max, grains.d_max = {}]", g.d_max));
 }
 
 void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
@@ -235,6 +280,12 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
         s.types.push_back(SampleType::cohesionless);
       else
         r.fail(fmt::format("sample.type = \"{}\" is not allowed: allowed \"type1\" | \"type2\" | \"cohesionless\"", t));
+      // The same type twice would run the same seeds into the same run files.
+      if (std::find(s.types.begin(), s.types.end() - 1, s.types.back()) != s.types.end() - 1)
+        r.fail(
+            fmt::format("sample.type lists \"{}\" twice: each type at most once (more samples of a type: "
+                        "sample.samples, with seeds sample.seed, sample.seed + 1, ...)",
+                        t));
     }
   } else if (m.f0 == 0) {
     s.types = {SampleType::cohesionless};
@@ -249,7 +300,7 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
                       sample_type_name(t)));
   }
   long long n = s.n;
-  if (r.integer("N", n)) r.require(n >= 2 && n <= 100000000, "N", n, "[2, 100000000]");
+  if (r.integer("N", n)) r.require(n >= 2 && n <= kMaxDisks, "N", n, fmt::format("[2, {}]", kMaxDisks));
   s.n = static_cast<int>(n);
   if (r.number("phi", s.phi)) {
     std::string why = "random sequential insertion, which starts the hard-disk fluid, cannot reach more than 0.5";
@@ -265,6 +316,13 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
   r.count("mc_sweeps", s.mc_sweeps, 0);
   r.positive("V0_over_Vstar", s.v0);
   r.positive("aggregation_time", s.aggregation_time);
+  // The disks of a LAMMPS data file instead of the hard-disk fluid (host/protocol/sample_file.hpp
+  // reads and checks it); N, phi and the sweeps are then the file's, not the scene's.
+  if (r.string("from", s.from)) {
+    if (s.from.empty()) r.fail("sample.from = \"\" is out of range: allowed the path of a LAMMPS data file");
+    for (const char* k : {"N", "phi", "mc_sweeps"})
+      if (r.has(k)) r.fail(fmt::format("sample.{} is given with sample.from: the data file gives the disks", k));
+  }
 }
 
 // Bounds that keep a program's plan and scales finite: absolute pressures, the steps of a decade,
@@ -345,14 +403,24 @@ void read_program(const TableReader& r, const MaterialSpec& m, const GrainsSpec&
 void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec& g, NumericsSpec& n) {
   // Checked even when not given: the default 0.05 is unstable for a very stiff K_T or K_R.
   const bool given = r.number("dt_fraction", n.dt_fraction);
-  const double limit = stable_dt_fraction(m, g);
+  const StabilityEstimate estimate = stability_estimate(m, g);
+  const double limit = estimate.fraction;
+  if (!std::isfinite(limit) || !(limit >= 1e-300))
+    r.fail(
+        fmt::format("the stability estimate of the explicit scheme is {} for material.K_N = {}, material.K_T = {}, "
+                    "material.K_R = {} and grains.d_min = {} ({}): give stiffness ratios K_T / K_N and "
+                    "K_R / (K_N d_min^2) of at most 1e+200",
+                    limit, m.k_n, tangential_stiffness(m), rolling_stiffness(m, g), g.d_min, estimate.key));
   // Shown rounded down to 4 digits, so that the printed bound itself is accepted.
   const double digit = std::pow(10.0, std::floor(std::log10(limit)) - 3);
   r.require(n.dt_fraction > 0 && n.dt_fraction <= limit, "dt_fraction", n.dt_fraction,
             fmt::format("(0, {:.4g}]", std::floor(limit / digit) * digit),
             fmt::format("{}the stability estimate of the explicit scheme for this material and "
-                        "these grains (docs/SCENES.md)",
-                        given ? "" : "default value; "));
+                        "these grains, set by {} = {:.4g} (docs/SCENES.md)",
+                        given ? "" : "default value; ", estimate.key,
+                        std::string(estimate.key) == "material.K_N"   ? m.k_n
+                        : std::string(estimate.key) == "material.K_T" ? tangential_stiffness(m)
+                                                                      : rolling_stiffness(m, g)));
   r.positive("skin", n.skin);
   r.positive("inertia_number", n.inertia_number);
   r.positive("cell_mass", n.cell_mass);
@@ -365,16 +433,163 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
 
 // The neighbor list's nearest-image convention needs a cell at least twice the neighbor cutoff
 // (d_max + D0 + skin) wide. The cell shrinks under compression, so N disks of the mean area must
-// give that width even at the densest packing: too few disks are refused here, not mid-run.
-void check_cell_holds_cutoff(const TableReader& r, const Scene& s) {
+// give that width even at the densest packing: too few disks are refused here, not mid-run. A
+// cutoff that not even the most disks allowed satisfy names its own key.
+void check_cell_holds_cutoff(const TableReader& sample, const TableReader& material, const TableReader& numerics,
+                             const Scene& s) {
   const double a = s.grains.d_max, b = s.grains.d_min;
   const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
-  const double cutoff = a + (s.material.f0 > 0 ? s.material.d0 : 0.0) + s.numerics.skin * a;
+  const double d0 = s.material.f0 > 0 ? s.material.d0 : 0.0;
+  const double cutoff = a + d0 + s.numerics.skin * a;
   const double fewest = std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
-  r.require(s.sample.n >= fewest, "N", s.sample.n, fmt::format("[{}, 100000000] for these grains, D0 and skin", fewest),
-            fmt::format("the periodic cell must stay at least twice the neighbor cutoff d_max + D0 + skin = {:.4g} "
-                        "wide even at the densest packing (Phi = {})",
-                        cutoff, kHexagonalPacking));
+  if (!(fewest <= kMaxDisks)) {
+    // The widest cutoff that kMaxDisks disks hold.
+    const double widest = std::sqrt(kMaxDisks * mean_area / (4.0 * kHexagonalPacking));
+    const std::string why = fmt::format(
+        "the periodic cell must stay at least twice the neighbor cutoff d_max + D0 + skin = {:.4g} wide even at "
+        "the densest packing (Phi = {}), and sample.N is at most {}",
+        cutoff, kHexagonalPacking, kMaxDisks);
+    if (s.numerics.skin * a >= d0 && widest > a + d0)
+      numerics.require(false, "skin", s.numerics.skin,
+                       fmt::format("(0, {:.4g}] for these grains and D0", (widest - a - d0) / a), why);
+    material.require(
+        false, "D0", s.material.d0,
+        fmt::format("(0, {:.4g}] for these grains and skin", std::max(0.0, widest - a - s.numerics.skin * a)), why);
+  }
+  sample.require(s.sample.n >= fewest, "N", s.sample.n,
+                 fmt::format("[{}, {}] for these grains, D0 and skin", fewest, kMaxDisks),
+                 fmt::format("the periodic cell must stay at least twice the neighbor cutoff d_max + D0 + skin = "
+                             "{:.4g} wide even at the densest packing (Phi = {})",
+                             cutoff, kHexagonalPacking));
+}
+
+// Bounds on the scales derived from several keys (docs/SCENES.md, "Derived scales"), so that a
+// scene that passes --check has a time step, time budgets in steps and a cell motion that a run
+// can carry out.
+constexpr double kMaxStepsPerState = 1e13;  // time steps in a state's budget (and the aggregation's)
+constexpr double kMaxStepOverT0 = 0.1;      // dt / T0: T0 spans at least 10 time steps
+constexpr double kMaxStrainPerStep = 0.01;  // I_a dt / T0: the strain-rate cap over one step
+
+struct Readers {
+  const TableReader& material;
+  const TableReader& sample;
+  const TableReader& program;
+  const TableReader& numerics;
+  const TableReader& equilibrium;
+};
+
+void check_derived_scales(const Readers& r, const Scene& s) {
+  const MaterialSpec& m = s.material;
+  const ProgramSpec& p = s.program;
+  const NumericsSpec& n = s.numerics;
+  const double a = s.grains.d_max, mass = s.grains.mass_max;
+  const double unit = std::sqrt(s.m_min() / m.k_n);  // sqrt(m_min / K_N), finite by the magnitudes
+  const double dt = s.time_step();
+  // The pressure keys, for the messages of a cohesionless scene whose T0 follows P.
+  const char* start_key = r.program.has("P_over_KN") ? "P_over_KN" : r.program.has("P") ? "P" : "P_star";
+  const std::string top_key = std::string(start_key) + "_max";
+  const bool top_given = r.program.has(top_key.c_str());
+  const double scale = std::string(start_key) == "P_star"      ? m.f0 / a
+                       : std::string(start_key) == "P_over_KN" ? m.k_n
+                                                               : 1.0;
+  const double top = std::max(p.max_pressure, p.pressure);
+  // T0 is longest at the lowest pressure and shortest at the highest (equal when F0 > 0).
+  const double t0_long = s.inertial_time_at(p.pressure), t0_short = s.inertial_time_at(top);
+  const std::string t0_text =
+      m.f0 > 0 ? fmt::format("T0 = sqrt(a m / F0) = {:.4g} with material.F0 = {}", t0_long, m.f0)
+               : fmt::format("T0 = sqrt(m / P) = {:.4g} at program.{} = {}", t0_long, start_key, p.pressure / scale);
+
+  // The time step resolves T0.
+  if (!(dt <= kMaxStepOverT0 * t0_short)) {
+    const double ratio = dt / t0_short;
+    if (m.f0 > 0) {
+      const double f0_max = a * mass * std::pow(kMaxStepOverT0 / dt, 2);
+      r.material.require(
+          false, "F0", m.f0,
+          fmt::format("[0, {:.4g}] for material.K_N = {}, numerics.dt_fraction = {} and these grains", f0_max, m.k_n,
+                      n.dt_fraction),
+          fmt::format("the time step dt = {:.4g} would be {:.3g} T0 (T0 = sqrt(a m / F0) = {:.4g}), at most "
+                      "{} T0; kappa = a K_N / F0 = {:.3g} must be at least {:.3g}",
+                      dt, ratio, t0_short, kMaxStepOverT0, a * m.k_n / m.f0, a * m.k_n / f0_max));
+    }
+    const double p_max = mass * std::pow(kMaxStepOverT0 / dt, 2);
+    const std::string key = top_given ? top_key : std::string(start_key);
+    r.program.require(
+        false, key.c_str(), top / scale,
+        fmt::format("at most {:.4g} for material.K_N = {}, numerics.dt_fraction = {} and these grains", p_max / scale,
+                    m.k_n, n.dt_fraction),
+        fmt::format("a cohesionless scene's T0 = sqrt(m / P) = {:.4g} at that pressure would span only {:.3g} time "
+                    "steps dt = {:.4g}, at least {:g}",
+                    t0_short, 1 / ratio, dt, 1 / kMaxStepOverT0));
+  }
+  // The strain-rate cap over one step.
+  const double strain = n.inertia_number * dt / t0_short;
+  r.numerics.require(strain <= kMaxStrainPerStep, "inertia_number", n.inertia_number,
+                     fmt::format("(0, {:.4g}] for this time step", kMaxStrainPerStep * t0_short / dt),
+                     fmt::format("the strain-rate cap I_a / T0 would change the cell by {:.3g} in one time step dt = "
+                                 "{:.4g}, at most {}",
+                                 strain, dt, kMaxStrainPerStep));
+  // Budgets in time steps.
+  const double fewest_fraction = p.max_time * t0_long / (kMaxStepsPerState * unit);
+  r.numerics.require(
+      dt >= 1e-300, "dt_fraction", n.dt_fraction,
+      fmt::format("[{:.4g}, {:.4g}] for this budget", fewest_fraction, stable_dt_fraction(m, s.grains)),
+      fmt::format("the time step dt = dt_fraction sqrt(m_min / K_N) = {:.4g} must be a normal number above zero "
+                  "and program.max_time = {} T0 ({}) at most {:g} steps",
+                  dt, p.max_time, t0_text, kMaxStepsPerState));
+  const double steps = p.max_time * t0_long / dt;
+  if (!(steps <= kMaxStepsPerState)) {
+    // A larger dt_fraction helps only within the stability estimate.
+    const std::string or_dt = fewest_fraction <= stable_dt_fraction(m, s.grains)
+                                  ? fmt::format(", or a numerics.dt_fraction of at least {:.4g}", fewest_fraction)
+                                  : std::string();
+    r.program.require(false, "max_time", p.max_time,
+                      fmt::format("(0, {:.4g}] T0 for this time step", kMaxStepsPerState * dt / t0_long),
+                      fmt::format("{} time steps per state of dt = dt_fraction sqrt(m_min / K_N) = {:.4g} "
+                                  "(numerics.dt_fraction = {}, material.K_N = {}), {}; at most {:g} steps: give a "
+                                  "smaller program.max_time{}",
+                                  std::isfinite(steps) ? fmt::format("{:.3g}", steps) : "over 1e+308", dt,
+                                  n.dt_fraction, m.k_n, t0_text, kMaxStepsPerState, or_dt));
+  }
+  const bool type2 = std::find(s.sample.types.begin(), s.sample.types.end(), SampleType::type2) != s.sample.types.end();
+  const double aggregation_steps = s.sample.aggregation_time * t0_long / dt;
+  if (type2 && !(aggregation_steps <= kMaxStepsPerState))
+    r.sample.require(
+        false, "aggregation_time", s.sample.aggregation_time,
+        fmt::format("(0, {:.4g}] T0 for this time step", kMaxStepsPerState * dt / t0_long),
+        fmt::format("{} time steps of dt = {:.4g}, {}; at most {:g} steps",
+                    std::isfinite(aggregation_steps) ? fmt::format("{:.3g}", aggregation_steps) : "over 1e+308", dt,
+                    t0_text, kMaxStepsPerState));
+  // The cell's inertia, damping and the damping gate's time at every pressure of the program.
+  const double lo = 1e-300, hi = 1e300;
+  double mass_unit_lo = hi, mass_unit_hi = 0;
+  for (double pressure : {p.pressure, top}) {
+    const double t0 = s.inertial_time_at(pressure);
+    const double u = s.force_scale(pressure) / a * t0 * t0;
+    mass_unit_lo = std::min(mass_unit_lo, u);
+    mass_unit_hi = std::max(mass_unit_hi, u);
+  }
+  const double cell_mass_lo = lo / mass_unit_lo, cell_mass_hi = hi / mass_unit_hi;
+  r.numerics.require(n.cell_mass >= cell_mass_lo && n.cell_mass <= cell_mass_hi, "cell_mass", n.cell_mass,
+                     fmt::format("[{:.4g}, {:.4g}] for these pressures", cell_mass_lo, cell_mass_hi),
+                     "the cell's mass, cell_mass (F1 / a) T0^2, must be a finite number above zero at every pressure");
+  r.numerics.require(n.cell_damping / t0_short <= hi, "cell_damping", n.cell_damping,
+                     fmt::format("[0, {:.4g}]", hi * t0_short), "cell_damping / T0 must be finite");
+  r.numerics.require(n.local_damping_settle_time * t0_long <= hi, "local_damping_settle_time",
+                     n.local_damping_settle_time, fmt::format("[0, {:.4g}]", hi / t0_long),
+                     "local_damping_settle_time T0 must be finite");
+  // Tolerances, times their scales: finite.
+  const double f1 = s.force_scale(top);
+  const struct {
+    const char* key;
+    double value, scale;
+  } tolerances[] = {{"force", s.equilibrium.force, f1},
+                    {"moment", s.equilibrium.moment, f1 * a},
+                    {"stress", s.equilibrium.stress, f1 / a},
+                    {"kinetic", s.equilibrium.kinetic, f1 * a}};
+  for (const auto& t : tolerances)
+    r.equilibrium.require(t.value * t.scale <= hi, t.key, t.value, fmt::format("(0, {:.4g}]", hi / t.scale),
+                          "the tolerance times its scale (F1, F1 a, F1 / a) must be finite");
 }
 
 void read_equilibrium(const TableReader& r, EquilibriumSpec& e) {
@@ -390,13 +605,18 @@ void read_output(const TableReader& r, OutputSpec& o) {
   r.count("timeseries_every", o.timeseries_every, 1);
   r.non_negative("progress_seconds", o.progress_seconds);
   r.boolean("render", o.render);
-  r.count("render_width", o.render_width, 16);
-  r.require(o.render_width <= 16384, "render_width", o.render_width, "[16, 16384]");
+  // The force-network picture keeps margins of at least 12 pixels around the cell
+  // (host/pictures/network_picture.cpp): 25 pixels leave it one.
+  r.count("render_width", o.render_width, 25, 16384);
 }
+
+constexpr double kMaxMeshPerA = 1024;
 
 void read_analysis(const TableReader& r, AnalysisSpec& a) {
   r.boolean("at_end", a.at_end);
-  r.positive("mesh_per_a", a.mesh_per_a);
+  if (r.number("mesh_per_a", a.mesh_per_a))
+    r.require(a.mesh_per_a > 0 && a.mesh_per_a <= kMaxMeshPerA, "mesh_per_a", a.mesh_per_a,
+              fmt::format("(0, {:g}]", kMaxMeshPerA), "the mesh's cost grows as its square");
   r.count("supersampling", a.supersampling, 1);
   r.count("histogram_bins", a.histogram_bins, 1);
 }
@@ -432,29 +652,31 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     return TableReader(src, name, sub_table(root, src, name), keys);
   };
   // Fixed order whatever the file's: later tables depend on the material and grains.
-  read_material(reader("material",
-                       {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "tangential_damping", "rolling_damping", "F0", "D0"}),
-                s.material);
+  const TableReader material = reader(
+      "material", {"K_N", "K_T", "K_R", "mu", "mu_R", "e_N", "tangential_damping", "rolling_damping", "F0", "D0"});
+  read_material(material, s.material);
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
   s.material.k_r = rolling_stiffness(s.material, s.grains);
-  const TableReader sample =
-      reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar", "aggregation_time"});
+  const TableReader sample = reader(
+      "sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar", "aggregation_time", "from"});
   read_sample(sample, s.material, s.sample);
   const TableReader program =
       reader("program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
                          "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure", "moduli",
                          "moduli_geometric"});
+  const TableReader numerics = reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_damping",
+                                                   "check_every", "local_damping", "local_damping_settle_time"});
+  read_numerics(numerics, s.material, s.grains, s.numerics);
+  check_cell_holds_cutoff(sample, material, numerics, s);
   read_program(program, s.material, s.grains, s.program);
   if (s.material.f0 == 0 && s.program.pressure == 0)
     program.fail(
         "a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
         "time scale T0 = sqrt(m / P)");
-  read_numerics(reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_damping", "check_every",
-                                    "local_damping", "local_damping_settle_time"}),
-                s.material, s.grains, s.numerics);
-  check_cell_holds_cutoff(sample, s);
-  read_equilibrium(reader("equilibrium", {"force", "moment", "stress", "kinetic"}), s.equilibrium);
+  const TableReader equilibrium = reader("equilibrium", {"force", "moment", "stress", "kinetic"});
+  read_equilibrium(equilibrium, s.equilibrium);
+  check_derived_scales({material, sample, program, numerics, equilibrium}, s);
   read_output(reader("output", {"directory", "timeseries_every", "progress_seconds", "render", "render_width"}),
               s.output);
   read_analysis(reader("analysis", {"at_end", "mesh_per_a", "supersampling", "histogram_bins"}), s.analysis);
@@ -462,12 +684,23 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
 }
 
 Scene load_scene(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw SceneError(fmt::format("scene file '{}' is a folder, not a file", path));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(fmt::format("cannot read scene file '{}'", path));
-  std::ostringstream text;
-  text << in.rdbuf();
+  // A scene is a short text; a device or a pipe that never ends (/dev/zero) is refused once it
+  // has given more than any scene holds.
+  constexpr std::size_t kMaxSceneBytes = std::size_t(16) << 20;
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, std::size_t(in.gcount()));
+    if (text.size() > kMaxSceneBytes)
+      throw SceneError(fmt::format("scene file '{}' is larger than 16 MiB: no scene is that long", path));
+  }
   if (in.bad()) throw SceneError(fmt::format("cannot read scene file '{}'", path));
-  return parse_scene(text.str(), path);
+  return parse_scene(text, path);
 }
 
 ContactParams Scene::contact_params() const {
@@ -525,29 +758,8 @@ double Scene::force_scale(double p) const { return std::max(material.f0, p * gra
 
 double Scene::zero_force(double p) const { return equilibrium.force * force_scale(p); }
 
-// Modes of one contact between two of the lightest disks (m, I = m d_min^2 / 8, R = d_min / 2):
-// normal, tangential with the rotations (1/m_eff = 2/m + 2 R^2/I = 6/m) and rolling, each with
-// the damping ratio of its dashpot; divided by sqrt(3) for up to ~6 contacts per disk. The
-// critical step of velocity Verlet with a dashpot fed the half-step velocity (the tangential
-// and rolling ones) is 2 (sqrt(1 + zeta^2) - zeta) / omega. The normal dashpot reads the velocity
-// predicted at the end of the step, v + dt a: the amplification matrix then has the real
-// eigenvalue -1 at (omega dt)^2 + 8 zeta (omega dt) = 4, i.e. zeta counts twice.
 double stable_dt_fraction(const MaterialSpec& material, const GrainsSpec& grains) {
-  const double ratio = grains.d_min / grains.d_max;
-  const double m = grains.mass_max * ratio * ratio;
-  const double inertia = m * grains.d_min * grains.d_min / 8.0;
-  const double radius = grains.d_min / 2.0;
-  auto critical = [](double omega, double zeta) { return 2.0 * (std::sqrt(1.0 + zeta * zeta) - zeta) / omega; };
-  double dt = critical(std::sqrt(2.0 * material.k_n / m), 2.0 * damping_ratio(material.e_n));
-  const double inv_m_t = 2.0 / m + 2.0 * radius * radius / inertia;
-  // alpha_t = 2 zeta_t sqrt(m_ij K_T) with m_ij = m / 2 acts on a mode of mass m / 6: its damping
-  // ratio is sqrt(3) zeta_t.
-  dt = std::min(
-      dt, critical(std::sqrt(tangential_stiffness(material) * inv_m_t), std::sqrt(3.0) * material.tangential_damping));
-  const double k_r = rolling_stiffness(material, grains);
-  if (material.mu_r > 0 && k_r > 0)
-    dt = std::min(dt, critical(std::sqrt(2.0 * k_r / inertia), material.rolling_damping));
-  return dt / std::sqrt(3.0) / std::sqrt(m / material.k_n);
+  return stability_estimate(material, grains).fraction;
 }
 
 }  // namespace cohdem

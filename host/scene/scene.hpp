@@ -52,6 +52,7 @@ struct SampleSpec {
   int mc_sweeps = 200;            // [sample] mc_sweeps >= 0: hard-disk Monte Carlo sweeps of the fluid
   double v0 = 9.5;                // [sample] V0_over_Vstar > 0: type 2 agitation, V0 / V*
   double aggregation_time = 5e3;  // [sample] aggregation_time > 0: type 2 budget, units of T0
+  std::string from;               // [sample] from: a LAMMPS data file as the fluid, relative to the scene file
 };
 
 // Exactly one of [program] P_star (= a P / F0, needs F0 > 0), P_over_KN or P (absolute) for the

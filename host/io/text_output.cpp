@@ -1,0 +1,39 @@
+#include "host/io/text_output.hpp"
+
+#include <fmt/core.h>
+
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+namespace cohdem {
+
+TextOutput::TextOutput(const std::string& path) : path_(path), temporary_(path + ".tmp") {
+  file_ = std::fopen(temporary_.c_str(), "w");
+  if (!file_) throw std::runtime_error(fmt::format("{}: cannot write: {}", path_, std::strerror(errno)));
+}
+
+TextOutput::~TextOutput() {
+  if (file_) {
+    std::fclose(file_);
+    std::remove(temporary_.c_str());
+  }
+}
+
+void TextOutput::commit() {
+  const bool written = std::ferror(file_) == 0 && std::fflush(file_) == 0;
+  const int saved = errno;
+  const bool closed = std::fclose(file_) == 0;
+  file_ = nullptr;
+  if (!written || !closed) {
+    std::remove(temporary_.c_str());
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path_, std::strerror(written ? errno : saved)));
+  }
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    const int e = errno;
+    std::remove(temporary_.c_str());
+    throw std::runtime_error(fmt::format("{}: cannot write: {}", path_, std::strerror(e)));
+  }
+}
+
+}  // namespace cohdem
