@@ -98,6 +98,10 @@ endforeach()
 # room (skipped, exit 77, where a tmpfs cannot be mounted).
 add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(full_disk PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The h5py example of docs/FILE_FORMAT.md runs as written on a fresh run file.
+add_test(NAME file_format_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/file_format_example.sh $<TARGET_FILE:cohdem>
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(file_format_example PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 add_test(NAME bench_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_smoke.sh $<TARGET_FILE:cohdem>)
 set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
