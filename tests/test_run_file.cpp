@@ -543,6 +543,80 @@ TEST_F(RunFileTest, SurvivesSigkillDuringAppend) {
   EXPECT_GT(committed, 0);
 }
 
+// Rewrites a format-4 run file into the layout of format 3: every state a group of the run file,
+// one /timeseries for the run, format_version 3; the state files removed.
+void make_format_three(const std::string& file) {
+  const int n = RunFile::state_count(file);
+  const std::vector<TimeSeriesRow> rows = RunFile::read_timeseries(file);
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t states = H5Gopen2(f, "states", H5P_DEFAULT);
+  for (int k = 0; k < n; ++k) {
+    const std::string name = run_file_state_name(k);
+    ASSERT_GE(H5Ldelete(states, name.c_str(), H5P_DEFAULT), 0);
+    const hid_t source = H5Fopen((file + ".states/" + name + ".h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    ASSERT_GE(source, 0);
+    ASSERT_GE(H5Ocopy(source, "/", states, name.c_str(), H5P_DEFAULT, H5P_DEFAULT), 0);
+    ASSERT_GE(H5Ldelete(states, (name + "/timeseries").c_str(), H5P_DEFAULT), 0);
+    H5Fclose(source);
+  }
+  H5Gclose(states);
+  const hid_t series = H5Gcreate2(f, "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hsize_t count = rows.size();
+  const hid_t space = H5Screate_simple(1, &count, nullptr);
+  const std::pair<const char*, double TimeSeriesRow::*> fields[] = {{"time", &TimeSeriesRow::time},
+                                                                    {"L1", &TimeSeriesRow::L1},
+                                                                    {"L2", &TimeSeriesRow::L2},
+                                                                    {"sigma1", &TimeSeriesRow::sigma1},
+                                                                    {"sigma2", &TimeSeriesRow::sigma2},
+                                                                    {"kinetic", &TimeSeriesRow::kinetic},
+                                                                    {"max_force", &TimeSeriesRow::max_force},
+                                                                    {"max_moment", &TimeSeriesRow::max_moment},
+                                                                    {"z", &TimeSeriesRow::z}};
+  for (const auto& [field, member] : fields) {
+    std::vector<double> column;
+    for (const TimeSeriesRow& r : rows) column.push_back(r.*member);
+    const hid_t d = H5Dcreate2(series, field, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (count > 0) H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, column.data());
+    H5Dclose(d);
+  }
+  H5Sclose(space);
+  H5Gclose(series);
+  const int three = 3;
+  const hid_t version = H5Aopen(f, "format_version", H5P_DEFAULT);
+  H5Awrite(version, H5T_NATIVE_INT, &three);
+  H5Aclose(version);
+  H5Fclose(f);
+  fs::remove_all(file + ".states");
+}
+
+// Format 3 kept the states and the whole time series inside the run file: such files are still
+// read, bitwise, and take results (moduli), but are never appended to.
+TEST_F(RunFileTest, FormatThreeIsReadAndTakesResultsButIsNotExtended) {
+  const std::string file = path("run.h5");
+  RunFile::create(file, kScene);
+  for (int k = 0; k < 3; ++k) RunFile::append(file, make_record(k, 30, 40), make_rows(k + 1));
+  make_format_three(file);
+  if (HasFatalFailure()) return;
+  ASSERT_EQ(RunFile::state_count(file), 3);
+  std::vector<TimeSeriesRow> rows;
+  for (int k = 0; k < 3; ++k) {
+    expect_same(RunFile::read_state(file, k), make_record(k, 30, 40));
+    const auto more = make_rows(k + 1);
+    rows.insert(rows.end(), more.begin(), more.end());
+  }
+  expect_rows(RunFile::read_timeseries(file), rows);
+  ModuliResult m;
+  m.stable = true;
+  m.pairs = {0, 1};
+  m.dfn = m.dft = m.dgamma = m.energy = {1.0, 2.0};
+  RunFile::write_moduli(file, {{2, m}});
+  EXPECT_EQ(RunFile::read_moduli(file, 2).pairs, m.pairs);
+  EXPECT_FALSE(fs::exists(file + ".states"));  // stored in the run file, as format 3 does
+  expect_error([&] { RunFile::append(file, make_record(3, 30, 40), {}); }, file, "never extended");
+  EXPECT_EQ(RunFile::state_count(file), 3);
+}
+
 TEST_F(RunFileTest, ModuliRoundTripAndReplaceWithoutTouchingTheState) {
   const std::string file = path("run.h5");
   RunFile::create(file, kScene);
