@@ -94,6 +94,24 @@ bad_data "${first}s/^1 1 [^ ]*/1 1 0.2/" "start.data:$first: atom-ID 1: diameter
 bad_data "${first}s/^\(1 1 [^ ]* [^ ]*\) [^ ]*/\1 -3/" "start.data:$first: field 5 (x) = -3 is outside the box"
 bad_data "${first}s/^1 1 /1 0 /" "start.data:$first: field 2 (atom-type) = 0 is not positive"
 bad_data "s/^40 atoms/41 atoms/" "the header gives 41 atoms, the Atoms section holds 40"
+# Four of the disks in the same box: the cell would shrink below twice the neighbor cutoff.
+"$py" - one.data again/start.data <<'PY'
+import sys
+lines, out, atoms = open(sys.argv[1]).read().split("\n"), [], None
+for line in lines:
+    words = line.split()
+    if len(words) == 2 and words[1] == "atoms":
+        line = "4 atoms"
+    if line.strip() == "Atoms" or line.startswith("Atoms "):
+        atoms = 0
+    elif atoms is not None and len(words) > 3:
+        atoms += 1
+        if atoms > 4:
+            continue
+    out.append(line)
+open(sys.argv[2], "w").write("\n".join(out))
+PY
+refused "4 disks, too few for their cell to stay twice the neighbor cutoff" run again/scene.toml --check
 rm again/start.data
 refused "cannot read LAMMPS data file" run again/scene.toml --check
 sed -i 's/^from = "start.data"/from = "start.data"\nN = 40/' again/scene.toml

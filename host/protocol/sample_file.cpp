@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <cmath>
 #include <exception>
 #include <filesystem>
 
@@ -47,6 +48,22 @@ SystemState sample_from_file(const Scene& scene) {
   st.particles = reordered(p, hilbert_order(p, st.cell.length));
   if (const std::string problem = state_problem(st); !problem.empty())
     throw refuse(fmt::format("{}: {}", path, problem));
+  // What the scene checks of N for a fluid it draws, the file's sample must satisfy too: a cell
+  // twice the neighbor cutoff wide now, and still at the densest packing.
+  const double cutoff = scene.neighbor_cutoff();
+  if (st.cell.length[0] < 2 * cutoff || st.cell.length[1] < 2 * cutoff)
+    throw refuse(
+        fmt::format("{}: the box {} x {} is narrower than twice the neighbor cutoff d_max + D0 + skin = {:.4g}", path,
+                    st.cell.length[0], st.cell.length[1], cutoff));
+  // At the densest packing the disks' area fills 0.9069 of the cell.
+  double area = 0.0;
+  for (const double d : p.diameter) area += 0.25 * M_PI * d * d;
+  if (area / 0.9069 < 4 * cutoff * cutoff)
+    throw refuse(
+        fmt::format("{}: {} disks, too few for their cell to stay twice the neighbor cutoff d_max + D0 + "
+                    "skin = {:.4g} wide at the densest packing (Phi = 0.9069; sample.N >= {} disks of "
+                    "these grains)",
+                    path, p.size(), cutoff, scene.fewest_disks()));
   return st;
 }
 

@@ -440,8 +440,8 @@ void check_cell_holds_cutoff(const TableReader& sample, const TableReader& mater
   const double a = s.grains.d_max, b = s.grains.d_min;
   const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
   const double d0 = s.material.f0 > 0 ? s.material.d0 : 0.0;
-  const double cutoff = a + d0 + s.numerics.skin * a;
-  const double fewest = std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
+  const double cutoff = s.neighbor_cutoff();
+  const double fewest = s.fewest_disks();
   if (!(fewest <= kMaxDisks)) {
     // The widest cutoff that kMaxDisks disks hold.
     const double widest = std::sqrt(kMaxDisks * mean_area / (4.0 * kHexagonalPacking));
@@ -721,6 +721,17 @@ ContactParams Scene::contact_params() const {
 double Scene::m_min() const {
   const double ratio = grains.d_min / grains.d_max;
   return grains.mass_max * ratio * ratio;
+}
+
+double Scene::neighbor_cutoff() const {
+  return grains.d_max + (material.f0 > 0 ? material.d0 : 0.0) + numerics.skin * grains.d_max;
+}
+
+double Scene::fewest_disks() const {
+  const double a = grains.d_max, b = grains.d_min;
+  const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
+  const double cutoff = neighbor_cutoff();
+  return std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
 }
 
 double Scene::time_step() const { return numerics.dt_fraction * std::sqrt(m_min() / material.k_n); }

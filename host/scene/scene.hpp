@@ -126,6 +126,11 @@ struct Scene {
   // Derived quantities.
   ContactParams contact_params() const;
   double m_min() const;                // mass of the smallest disk, m (d_min / a)^2
+  double neighbor_cutoff() const;      // d_max + D0 (with adhesion) + skin d_max
+  // The fewest disks whose periodic cell stays twice the neighbor cutoff wide even at the densest
+  // packing (the neighbor list's nearest-image convention needs it); a double, since it may
+  // exceed any int for extreme grains.
+  double fewest_disks() const;
   double time_step() const;            // dt_fraction sqrt(m_min / K_N)
   double inertial_time() const;        // T0 = sqrt(a m / F0), or sqrt(m / P) without adhesion
   double force_scale() const;          // F1 = max(F0, P a) at the program's pressure
