@@ -47,30 +47,6 @@ constexpr std::pair<const char*, MeasureField> kMeasureFields[] = {
 
 constexpr const char* kFormat = "cohdem-run";
 
-void require_equal(std::size_t n, std::size_t m, const std::string& what) {
-  if (n != m)
-    throw std::invalid_argument("RunFile::append: " + what + " arrays have unequal lengths (" + std::to_string(n) +
-                                " and " + std::to_string(m) + ")");
-}
-
-// Every column of the snapshot has the length of the first.
-template <class Snapshot>
-void check_lengths(const Snapshot& s, const std::string& what) {
-  std::size_t first = 0;
-  bool is_first = true;
-  Snapshot::for_each_column([&](const auto& column) {
-    const std::size_t n = (s.*column.values).size();
-    if (is_first) first = n;
-    is_first = false;
-    require_equal(first, n, what);
-  });
-}
-
-void check_record(const StateRecord& r) {
-  check_lengths(r.state.particles, "particle");
-  check_lengths(r.state.contacts, "contact");
-}
-
 // One dataset per column of the snapshot (disk_fields.hpp, pair_fields.hpp), in the table's order.
 template <class Snapshot>
 void write_columns(const Io& io, hid_t group, const Snapshot& s) {
@@ -252,9 +228,8 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
 
 void RunFile::append(const std::string& path, const StateRecord& record, const std::vector<TimeSeriesRow>& rows,
                      const ModuliResult* moduli) {
-  check_record(record);
   check_finite(record, rows);
-  // What a reader would refuse as damaged is never written.
+  // What a reader would refuse as damaged (unequal columns among it) is never written.
   if (const std::string problem = state_problem(record.state); !problem.empty())
     throw std::invalid_argument("RunFile::append: state \"" + record.label + "\" refused, file unchanged: " + problem);
   const Io io{path};

@@ -44,9 +44,9 @@ class RunFile {
   // state's file aside, fsyncs it and renames it into place, then links it into a copy of the run
   // file renamed over the original, so a crash at any moment leaves every state already saved
   // intact, and the new one either linked whole or not at all. Throws
-  // std::invalid_argument (file untouched) when the record's arrays have unequal lengths, and
   // NumericalFailure (finite_watchdog.hpp; file untouched) when the state or a row holds a NaN
-  // or an infinity: nothing non-finite is ever saved.
+  // or an infinity, and std::invalid_argument (file untouched) when the state is one a reader
+  // would call damaged (state_checks.hpp: unequal array lengths, an index out of range, ...).
   // `moduli`, when given, is stored with the state in the same rewrite.
   static void append(const std::string& path, const StateRecord& record, const std::vector<TimeSeriesRow>& rows,
                      const ModuliResult* moduli = nullptr);
