@@ -267,26 +267,19 @@ int RunFile::state_count(const std::string& path) {
 namespace {
 
 // The first attribute of a record that no saved state can hold (every one is finite), or "".
+// Called before the arrays are read: first_non_finite then checks the state's scalars only.
 std::string record_problem(const StateRecord& r) {
   const SystemState& s = r.state;
-  const std::pair<const char*, double> finite[] = {{"time", s.time},
-                                                   {"pressure", s.pressure},
-                                                   {"stage_time", r.stage_time},
+  if (const std::string found = first_non_finite(s); !found.empty()) return found + " is not finite";
+  const std::pair<const char*, double> finite[] = {{"stage_time", r.stage_time},
                                                    {"wall_seconds", r.wall_seconds},
-                                                   {"cell_rate[0]", s.cell.rate[0]},
-                                                   {"cell_rate[1]", s.cell.rate[1]},
-                                                   {"stress[0][0]", s.stress[0][0]},
-                                                   {"stress[0][1]", s.stress[0][1]},
-                                                   {"stress[1][0]", s.stress[1][0]},
-                                                   {"stress[1][1]", s.stress[1][1]},
                                                    {"summary[0] (Phi)", r.summary.phi},
                                                    {"summary[1] (z)", r.summary.z}};
   for (const auto& [name, value] : finite)
     if (!std::isfinite(value)) return name + std::string(" = ") + std::to_string(value) + " is not finite";
   for (int a = 0; a < 2; ++a)
-    if (!(s.cell.length[a] > 0.0 && std::isfinite(s.cell.length[a])))
-      return "cell_length[" + std::to_string(a) + "] = " + std::to_string(s.cell.length[a]) +
-             " is not positive and finite";
+    if (!(s.cell.length[a] > 0.0))
+      return "cell_length[" + std::to_string(a) + "] = " + std::to_string(s.cell.length[a]) + " is not positive";
   if (s.step < 0) return "step = " + std::to_string(s.step) + " is negative";
   if (r.stage < -1) return "stage = " + std::to_string(r.stage) + " is below -1";
   return {};
