@@ -61,7 +61,8 @@ StateRecord make_record(int seed, int n_particles, int n_contacts) {
     const int a = index(rng), b = index(rng);
     if (a != b) pairs.insert({std::min(a, b), std::max(a, b)});
   }
-  for (const auto& [i, j] : pairs) {
+  for (const auto& pair : pairs) {
+    const int i = pair.first, j = pair.second;  // named, not bound: a lambda captures them
     ContactSnapshot::for_each_column([&](const auto& column) {  // every column: disks, state bits, values
       using T = typename std::decay_t<decltype(column)>::value_type;
       if constexpr (std::is_same_v<T, int>) {
