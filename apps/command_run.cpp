@@ -133,10 +133,6 @@ std::string seconds(double s) {
   return fmt::format("{:.1f} h", s / 3600);
 }
 
-// The samples `indices` of the campaign in this process, `batch` at a time stepped together
-// (host/dynamics/lockstep.hpp), in turn when `batch` is 1. `worker`: this process is one of a
-// campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to the
-// process that started it; `summary`: this process writes the summary after each sample.
 // Whether any sample of the campaign has a run file: a campaign whose every sample was refused
 // before its first state (the preparation could not reach sample.phi) writes no summary either.
 bool any_run_file(const Scene& scene) {
@@ -145,6 +141,10 @@ bool any_run_file(const Scene& scene) {
   return false;
 }
 
+// The samples `indices` of the campaign in this process, `batch` at a time stepped together
+// (host/dynamics/lockstep.hpp), in turn when `batch` is 1. `worker`: this process is one of a
+// campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to the
+// process that started it; `summary`: this process writes the summary after each sample.
 int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
              bool summary, int batch) {
   try {

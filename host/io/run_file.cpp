@@ -1,14 +1,11 @@
 #include "host/io/run_file.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
@@ -44,8 +41,6 @@ constexpr std::pair<const char*, MeasureField> kMeasureFields[] = {
     {"kinetic_per_grain", &EquilibriumMeasures::kinetic_per_grain},
     {"max_dashpot_force", &EquilibriumMeasures::max_dashpot_force},
     {"max_dashpot_moment", &EquilibriumMeasures::max_dashpot_moment}};
-
-constexpr const char* kFormat = "cohdem-run";
 
 // One dataset per column of the snapshot (disk_fields.hpp, pair_fields.hpp), in the table's order.
 template <class Snapshot>
@@ -143,16 +138,15 @@ std::vector<TimeSeriesRow> read_rows(const Io& io, hid_t series) {
 }
 
 Handle create_file(const Io& io) {
-  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
-  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
-  return io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), H5Fclose, "creating the file");
+  return io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, file_access(io)), H5Fclose,
+                  "creating the file");
 }
 
 // Writes the scene and the empty group of states into a new file at `io.path`.
 void write_new_file(const Io& io, const std::string& scene_text) {
   Handle file = create_file(io);
   const int version = RunFile::format_version;
-  write_attr(io, file, "format", std::string(kFormat));
+  write_attr(io, file, "format", std::string(kRunFileFormat));
   write_attr(io, file, "format_version", &version);
   write_attr(io, file, "scene", scene_text);
   create_group(io, file, "states");
@@ -342,7 +336,7 @@ std::vector<StateRecord> RunFile::read_records(const std::string& path) {
 std::vector<TimeSeriesRow> RunFile::read_timeseries(const std::string& path) {
   const Io io{path};
   Handle file = open_run(io, H5F_ACC_RDONLY);
-  if (format_of(io, file) < 4) return read_rows(io, open_group(io, file, "timeseries"));
+  if (format_of(io, file) < kFirstFormatWithStateFiles) return read_rows(io, open_group(io, file, "timeseries"));
   // Format 4: each state holds the rows of its stage; the series is their concatenation.
   std::vector<TimeSeriesRow> rows;
   const int n = count_states(io, file);

@@ -230,6 +230,14 @@ std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
 
 // --- shared by the parts of the run file (run_file*.cpp, analysis/run_file_analysis.cpp) ------
 
+// The first format that keeps each state in a state file of its own (formats 2-3: groups of the
+// run file, and one /timeseries for the run).
+inline constexpr int kFirstFormatWithStateFiles = 4;
+// The root attribute `format` of every run file.
+inline constexpr const char* kRunFileFormat = "cohdem-run";
+// File access of every file written or read: SEMI, so that closing a file fails if an object is
+// still open, instead of silently leaving it open (unflushed) until that object closes.
+Handle file_access(const Io& io);
 // "00042": the name of state 42's group under /states.
 std::string state_name(int index);
 // Format 4 keeps each state in a file of its own, PATH.states/NNNNN.h5, reached from the run file's

@@ -16,17 +16,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kFormat = "cohdem-run";
 // The oldest format whose results (moduli, analysis) are still stored into it.
 constexpr int kOldestEditable = 3;
-
-// SEMI: closing a file fails if an object is still open, instead of silently leaving it open
-// (unflushed) until that object closes.
-Handle file_access(const Io& io) {
-  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
-  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
-  return fapl;
-}
 
 void check_index(const Io& io, int index, int count) {
   if (index < 0 || index >= count)
@@ -36,6 +27,12 @@ void check_index(const Io& io, int index, int count) {
 }
 
 }  // namespace
+
+Handle file_access(const Io& io) {
+  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
+  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_SEMI), "creating file properties");
+  return fapl;
+}
 
 std::string state_name(int index) {
   char name[32];
@@ -63,8 +60,8 @@ Handle open_run(const Io& io, unsigned flags) {
   const hid_t id = H5Fopen(io.path.c_str(), flags, fapl);
   if (id < 0) io.corrupt("cannot open");
   Handle file(id, H5Fclose);
-  if (H5Aexists(file, "format") <= 0 || read_string_attr(io, file, "format") != kFormat)
-    unreadable(io.path, std::string("not a cohdem run file (no attribute format = \"") + kFormat + "\")");
+  if (H5Aexists(file, "format") <= 0 || read_string_attr(io, file, "format") != kRunFileFormat)
+    unreadable(io.path, std::string("not a cohdem run file (no attribute format = \"") + kRunFileFormat + "\")");
   const int version = format_of(io, file);
   // An older file is read, never extended: its states would mean other things than the new ones.
   const bool writing = flags != H5F_ACC_RDONLY;
@@ -157,7 +154,7 @@ void edit_run(const std::string& path, const std::string& what, const std::vecto
   };
   std::string at;  // the file being edited, for the message
   try {
-    if (format < 4) {
+    if (format < kFirstFormatWithStateFiles) {
       at = path;
       edit_file(path, [&](const Io& io, hid_t file) {
         for (const int index : states) edit_state(io, open_state(io, file, index), index);
@@ -179,9 +176,11 @@ void edit_run(const std::string& path, const std::string& what, const std::vecto
     at = path;
     if (edit_root) edit_file(path, edit_root);
   } catch (const std::exception& e) {
-    fail(path, what + " failed at " + at + ", which is unchanged" +
-                   (states.size() > 1 && format >= 4 ? " (files before it hold their new results)" : "") + ": " +
-                   e.what());
+    fail(path,
+         what + " failed at " + at + ", which is unchanged" +
+             (states.size() > 1 && format >= kFirstFormatWithStateFiles ? " (files before it hold their new results)"
+                                                                        : "") +
+             ": " + e.what());
   }
 }
 

@@ -51,19 +51,19 @@ def main():
     cohdem = os.path.abspath(args.cohdem)
     work = tempfile.mkdtemp(prefix="cohdem_corpus_")
     ctx = corpus.Context(cohdem, work)
-    todo = []
+    selected = []
     for name, module in parts(args.part).items():
         cases = module.cases(ctx)
         names = [c.name for c in cases]
         dup = {n for n in names if names.count(n) > 1}
         if dup:
             sys.exit(f"run_corpus: part {name} repeats case names: {sorted(dup)}")
-        todo += [(name, c) for c in cases if not args.only or args.only in c.name]
+        selected += [(name, c) for c in cases if not args.only or args.only in c.name]
     if args.write:
         os.makedirs(args.write, exist_ok=True)
         with open(os.path.join(args.write, "cases.tsv"), "w") as tsv:
             tsv.write("part\tname\texpect\tmessage\targs\n")
-            for part, c in todo:
+            for part, c in selected:
                 folder = os.path.join(args.write, part, c.name)
                 os.makedirs(folder, exist_ok=True)
                 for name, content in c.files.items():
@@ -73,19 +73,19 @@ def main():
                     c.setup(folder)
                 tsv.write(f"{part}\t{c.name}\t{'|'.join(map(str, c.expect))}\t{c.message or ''}\t"
                           f"{' '.join(repr(a) for a in c.args)}\n")
-        print(f"run_corpus: {len(todo)} cases written into {args.write}")
+        print(f"run_corpus: {len(selected)} cases written into {args.write}")
         shutil.rmtree(work, ignore_errors=True)
         return 0
     if args.list:
-        for part, c in todo:
+        for part, c in selected:
             print(f"{part}/{c.name}: cohdem {' '.join(c.args)} -> {c.expect} {c.message or ''}")
         shutil.rmtree(work, ignore_errors=True)
         return 0
     # The longest first, so that the pool ends together.
-    todo.sort(key=lambda pc: -pc[1].timeout)
+    selected.sort(key=lambda pc: -pc[1].timeout)
     results = []
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        for r in pool.map(lambda pc: corpus.run_case(ctx, *pc), todo):
+        for r in pool.map(lambda pc: corpus.run_case(ctx, *pc), selected):
             results.append(r)
     if args.verbose:
         for r in sorted(results, key=lambda r: (r.part, r.case.name)):
