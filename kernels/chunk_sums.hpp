@@ -20,6 +20,9 @@ enum ParticleSlot {
   kVirialXY,
   kVirialYX,
   kVirialYY,
+  kViscousXX,  // the contacts' affine viscous compliance (StepTotals::viscous)
+  kViscousXY,
+  kViscousYY,
   kMaxForce2,
   kMaxTorque,
   kMaxDisplacement2,

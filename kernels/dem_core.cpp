@@ -164,6 +164,9 @@ StepTotals DemCore::read_totals() const {
   t.virial[0][1] = parts[kVirialXY];
   t.virial[1][0] = parts[kVirialYX];
   t.virial[1][1] = parts[kVirialYY];
+  t.viscous[0][0] = parts[kViscousXX];
+  t.viscous[0][1] = t.viscous[1][0] = parts[kViscousXY];
+  t.viscous[1][1] = parts[kViscousYY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
   t.momentum[0] = parts[kMomentumX];

@@ -16,6 +16,10 @@ namespace cohdem {
 // Deterministic totals of one force evaluation (and of the kick that follows it).
 struct StepTotals {
   double virial[2][2] = {{0, 0}, {0, 0}};  // sum over pairs of F_ij^a r_ij^b
+  // How the virial answers a change of the cell's strain rates within a step, through the normal
+  // dashpots of the contacts: d virial_aa / d eps_dot_b = -viscous[a][b], the sum over contacts
+  // of alpha_N (r_a r_b)^2 / |r|^2 (host/dynamics/cell_control.hpp treats it implicitly).
+  double viscous[2][2] = {{0, 0}, {0, 0}};
   double kinetic_translation = 0.0, kinetic_rotation = 0.0;
   double free_rotation = 0.0;  // rotational energy of disks without any interacting pair
   double max_force = 0.0, max_torque = 0.0;

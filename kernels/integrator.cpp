@@ -28,6 +28,7 @@ GatherAndKickKernel gather_and_kick_kernel(const Particles& particles, const Con
   k.rp = contacts.separation();
   k.ti = contacts.torque_on_first();
   k.tj = contacts.torque_on_second();
+  k.alpha = contacts.dashpot();
   k.first_off = contacts.first_offset();
   k.second_off = contacts.second_offset();
   k.second_pairs = contacts.second_pairs();

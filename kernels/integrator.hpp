@@ -2,6 +2,7 @@
 // Velocity-Verlet integration of translations and rotations in the deforming cell. Velocities are
 // relative to the affine flow; their equation of motion is m dv/dt = F - m (dL/dt L^-1) v.
 #include "chunk_sums.hpp"
+#include "contact_params.hpp"
 #include "contacts.hpp"
 #include "particles.hpp"
 #include "periodic_cell.hpp"
@@ -71,7 +72,7 @@ struct KickAndDriftKernel : KickKernel<KickAndDriftKernel> {
 struct GatherAndKickKernel : KickKernel<GatherAndKickKernel> {
   PeriodicCell mid;
   Vec2View fp, rp;
-  ScalarView ti, tj;
+  ScalarView ti, tj, alpha;
   IndexView first_off, second_off, second_pairs;
   StateView state;
   PartialsView partials;

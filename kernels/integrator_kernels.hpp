@@ -39,6 +39,7 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
   const double half = 0.5 * dt;
   double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0, px = 0.0, py = 0.0, mass = 0.0;
   double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
+  double vxx = 0.0, vxy = 0.0, vyy = 0.0;
   const int stop = dm::min(n, (chunk + 1) * kChunk);
   for (int k = chunk * kChunk; k < stop; ++k) {
     double fx = 0.0, fy = 0.0, t = 0.0;
@@ -59,6 +60,13 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
       wxy += fp(p, 0) * rp(p, 1);
       wyx += fp(p, 1) * rp(p, 0);
       wyy += fp(p, 1) * rp(p, 1);
+      if (state(p) & kContact) {  // the dashpot's share of d(virial)/d(strain rate)
+        const double rx2 = rp(p, 0) * rp(p, 0), ry2 = rp(p, 1) * rp(p, 1);
+        const double w = alpha(p) / (rx2 + ry2);
+        vxx += w * rx2 * rx2;
+        vxy += w * rx2 * ry2;
+        vyy += w * ry2 * ry2;
+      }
     }
     f(k, 0) = fx;
     f(k, 1) = fy;
@@ -86,6 +94,9 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
   partials(chunk, kVirialXY) = wxy;
   partials(chunk, kVirialYX) = wyx;
   partials(chunk, kVirialYY) = wyy;
+  partials(chunk, kViscousXX) = vxx;
+  partials(chunk, kViscousXY) = vxy;
+  partials(chunk, kViscousYY) = vyy;
   partials(chunk, kMaxForce2) = max_f2;
   partials(chunk, kMaxTorque) = max_t;
   partials(chunk, kMomentumX) = px;

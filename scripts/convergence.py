@@ -95,6 +95,16 @@ SETTINGS = {
                                         "sample": {"mc_sweeps": 1000}}),
     "gated_20": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 20.0}}),
     "gated_50": merge(AIDS_OFF, {"numerics": {"local_damping": 0.3, "local_damping_settle_time": 50.0}}),
+    # The cell's inertia and the strain-rate cap (docs/ACCURACY.md, "Cell inertia").
+    **{f"cell_mass_{m:g}": {"numerics": {"cell_mass": m}} for m in (0.001, 0.003, 0.01, 0.03, 0.3, 3.0, 10.0, 30.0, 100.0)},
+    # The cell's mass as a fraction of the grains' total mass (cell_mass_unit = "sample").
+    **{f"sample_mass_{m:g}": {"numerics": {"cell_mass_unit": "sample", "cell_mass": m}}
+       for m in (0.0208, 0.0417, 0.0833, 0.167, 0.333)},
+    "I_a_0.01": {"numerics": {"inertia_number": 0.01}},
+    # The two stress controls of docs/SCENES.md: the massless limit (the built-in default) and the
+    # published protocol of the shipped scenes (as "shipped", named).
+    "massless": {"numerics": {"cell_mass": 0.01, "cell_mass_unit": "F1_T0"}},
+    "published": {"numerics": {"cell_mass": 1.0 / 12.0, "cell_mass_unit": "sample"}},
     # Every choice at its limit at once: no aid, half the time step, tolerances ten times tighter,
     # a check every 10 steps.
     "reference": merge(AIDS_OFF, {"numerics": {"dt_fraction": 0.05, "check_every": 10},
@@ -132,6 +142,10 @@ def scene_for(family, setting, seed, n, program, out):
             scene["program"].pop(key, None)
     scene = merge(scene, FAMILIES[family])
     scene = merge(scene, SETTINGS[setting])
+    # A setting that gives the cell's mass gives it in (F1 / a) T0^2 unless it names the unit:
+    # the shipped scenes' mass is in units of the sample's (docs/SCENES.md).
+    if "cell_mass" in SETTINGS[setting].get("numerics", {}):
+        scene["numerics"]["cell_mass_unit"] = SETTINGS[setting]["numerics"].get("cell_mass_unit", "F1_T0")
     scene["sample"].update({"N": n, "seed": seed, "samples": 1})
     if program == "first":  # the first compression state only
         p = scene["program"]
@@ -140,26 +154,34 @@ def scene_for(family, setting, seed, n, program, out):
         else:
             p["P_star_max"] = p["P_star"]
         p["decompress"] = False
-    directory = os.path.join(out, f"N{n}_{program}", family, setting)
-    scene["output"] = {"directory": directory, "progress_seconds": 60.0}
+    # A folder per seed: one writer per output folder, and the seeds run side by side (--jobs).
+    directory = os.path.join(out, f"N{n}_{program}", family, setting, f"seed{seed}")
+    scene["output"] = {"directory": directory, "progress_seconds": 60.0, "timeseries_every": 100}
     return scene, directory
 
 
+def run_one(args, family, setting, seed):
+    scene, directory = scene_for(family, setting, seed, args.n, args.program, args.out)
+    os.makedirs(directory, exist_ok=True)
+    path = os.path.join(directory, f"scene_s{seed}.toml")
+    with open(path, "w") as f:
+        f.write(toml_text(scene))
+    env = dict(os.environ, OMP_NUM_THREADS=str(args.threads), OMP_PROC_BIND="false")
+    with open(os.path.join(directory, f"log_s{seed}.txt"), "a") as log:
+        rc = subprocess.call([args.cohdem, "--threads", str(args.threads), "run", path],
+                             stdout=log, stderr=subprocess.STDOUT, env=env)
+    print(f"== {family} {setting} seed {seed} N {args.n} ({args.program}): exit {rc}", flush=True)
+    return rc
+
+
 def command_run(args):
-    for seed in args.seeds:
-        for family in args.families.split(","):
-            for setting in args.settings.split(","):
-                scene, directory = scene_for(family, setting, seed, args.n, args.program, args.out)
-                os.makedirs(directory, exist_ok=True)
-                path = os.path.join(directory, f"scene_s{seed}.toml")
-                with open(path, "w") as f:
-                    f.write(toml_text(scene))
-                print(f"== {family} {setting} seed {seed} N {args.n} ({args.program})", flush=True)
-                env = dict(os.environ, OMP_NUM_THREADS=str(args.threads), OMP_PROC_BIND="false")
-                with open(os.path.join(directory, f"log_s{seed}.txt"), "a") as log:
-                    rc = subprocess.call([args.cohdem, "--threads", str(args.threads), "run", path],
-                                         stdout=log, stderr=subprocess.STDOUT, env=env)
-                print(f"   exit {rc}", flush=True)
+    """Every (seed, family, setting) of the study, --jobs of them at a time (one thread each)."""
+    from concurrent.futures import ThreadPoolExecutor
+    tasks = [(family, setting, seed) for seed in args.seeds for family in args.families.split(",")
+             for setting in args.settings.split(",")]
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        codes = list(pool.map(lambda t: run_one(args, *t), tasks))
+    return max(codes, default=0)
 
 
 # --- report: independent of cohdem ---------------------------------------------------------
@@ -188,12 +210,21 @@ def state_measures(s, f0, a, pressure_unit):
     zero = 1e-5 * max(f0, p * a)
     z = 2 * len(fn) / n
     moduli = s["moduli"].attrs if "moduli" in s else None
+    # The stage's path: the largest mean stress over P (the overshoot of the cell) and the largest
+    # compression rate, from the time series.
+    ts = s["timeseries"] if "timeseries" in s else None
+    overshoot = rate = float("nan")
+    if ts is not None and len(ts["time"]) > 2 and p > 0:
+        overshoot = float(np.max(0.5 * (ts["sigma1"][:] + ts["sigma2"][:])) / p)
+        t, l1 = ts["time"][:], ts["L1"][:]
+        rate = float(np.max(-np.diff(np.log(l1)) / np.diff(t)))
     stable = moduli is not None and bool(moduli["stable"])
     return {"P": p / pressure_unit, "phi": phi, "z": z, "z_plus": 2 * np.sum(fn > zero) / n,
             "B": float(moduli["B"]) if stable else float("nan"),
             "G": float(moduli["G"]) if stable else float("nan"),
             "z_minus": 2 * np.sum(fn < -zero) / n, "z_zero": 2 * np.sum(np.abs(fn) <= zero) / n,
             "x0": rattler_fraction(n, s["contacts/i"][:], s["contacts/j"][:], fn, zero),
+            "overshoot": overshoot, "rate": rate,
             "equilibrated": bool(s.attrs["equilibrated"]), "stage_time": s.attrs["stage_time"],
             "wall": s.attrs["wall_seconds"], "label": s.attrs["label"]}
 
@@ -221,7 +252,9 @@ def collect(out):
     for top, _, files in os.walk(out):
         for name in files:
             if name.endswith(".h5") and "_s" in name:
-                rel = os.path.relpath(top, out).split(os.sep)  # N.._program, family, setting
+                rel = os.path.relpath(top, out).split(os.sep)  # N.._program, family, setting[, seedK]
+                if len(rel) == 4:
+                    rel = rel[:3]
                 if len(rel) != 3:
                     continue
                 try:
@@ -236,7 +269,7 @@ def collect(out):
 def command_report(args):
     runs = collect(args.out)
     rows = []
-    keys = ["phi", "z", "z_plus", "z_minus", "z_zero", "x0"]
+    keys = ["phi", "z", "z_plus", "z_minus", "z_zero", "x0", "overshoot", "rate"]
     for (study, family, setting), samples in sorted(runs.items()):
         first = [s["program"][0] for s in samples]
         row = {"study": study, "family": family, "setting": setting, "samples": len(samples),
@@ -253,12 +286,12 @@ def command_report(args):
         row["fits"] = {str(s["seed"]): s["fit"] for s in samples if s["fit"]}
         rows.append(row)
     print(f"{'study':<10} {'family':<13} {'setting':<17} {'n':>2} {'eq':>3} {'Phi':>15} {'z':>13} "
-          f"{'z+':>6} {'z-':>6} {'z0':>6} {'x0':>6} {'T_first':>8} {'wall_s':>8}")
+          f"{'z+':>6} {'z-':>6} {'z0':>6} {'x0':>6} {'s/P':>6} {'rate':>6} {'T_first':>8} {'wall_s':>8}")
     for r in rows:
         print(f"{r['study']:<10} {r['family']:<13} {r['setting']:<17} {r['samples']:>2} "
               f"{'yes' if r['equilibrated'] else 'NO':>3} {r['phi']:>7.4f}+-{r['phi_std']:<6.4f} "
               f"{r['z']:>6.3f}+-{r['z_std']:<5.3f} {r['z_plus']:>6.3f} {r['z_minus']:>6.3f} {r['z_zero']:>6.3f} "
-              f"{r['x0']:>6.3f} {r['first_time']:>8.1f} {r['wall']:>8.1f}")
+              f"{r['x0']:>6.3f} {r['overshoot']:>6.2f} {r['rate']:>6.3f} {r['first_time']:>8.1f} {r['wall']:>8.1f}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=1)
@@ -275,6 +308,7 @@ def main():
     r.add_argument("--settings", default=",".join(SETTINGS))
     r.add_argument("--program", choices=["first", "full"], default="first")
     r.add_argument("--threads", type=int, default=1)
+    r.add_argument("--jobs", type=int, default=1, help="samples run side by side (one per core at most)")
     r.add_argument("--out", default=os.path.join(ROOT, "out", "convergence"))
     p = sub.add_parser("report")
     p.add_argument("--out", default=os.path.join(ROOT, "out", "convergence"))
@@ -286,7 +320,7 @@ def main():
     for name in getattr(args, "settings", "").split(",") if args.command == "run" else []:
         if name not in SETTINGS:
             sys.exit(f"convergence.py: unknown setting '{name}' (known: {', '.join(SETTINGS)})")
-    {"run": command_run, "report": command_report}[args.command](args)
+    sys.exit({"run": command_run, "report": command_report}[args.command](args) or 0)
 
 
 if __name__ == "__main__":

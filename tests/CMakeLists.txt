@@ -141,3 +141,9 @@ target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PRO
 add_test(NAME test_loading_program COMMAND test_loading_program)
 set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800
                      PROCESSORS 2)
+# The stress control's own parameter at its limit (docs/VALIDATION.md): the first state of small
+# type-1 samples under two light cells moves by less than the scatter between seeds.
+# `ctest -L validation`.
+add_test(NAME control_limit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/control_limit.py $<TARGET_FILE:cohdem>)
+set_tests_properties(control_limit PROPERTIES LABELS validation TIMEOUT 600
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")

@@ -14,7 +14,7 @@ inline Simulation stress_controlled(const Scene& scene) {
   SystemState start = random_sample(scene.grains, scene.sample.n, scene.sample.phi, scene.sample.seed);
   start.pressure = scene.program.pressure;
   Simulation sim(scene, start, false);
-  sim.set_cell_control(stress_control_for(scene, scene.program.pressure));
+  sim.set_cell_control(stress_control_for(scene, scene.program.pressure, start.particles));
   return sim;
 }
 

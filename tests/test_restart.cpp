@@ -45,8 +45,9 @@ timeseries_every = 100
   RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, {}, 0.0, 0.0, {}},
                   first.take_timeseries());
 
-  Simulation resumed(scene, RunFile::read_state(file, 0).state, /*has_forces=*/true);
-  resumed.set_cell_control(stress_control_for(scene, scene.program.pressure));
+  const SystemState saved = RunFile::read_state(file, 0).state;
+  Simulation resumed(scene, saved, /*has_forces=*/true);
+  resumed.set_cell_control(stress_control_for(scene, scene.program.pressure, saved.particles));
   for (int k = 0; k < half; ++k) resumed.step();
 
   const SystemState a = straight.snapshot(), b = resumed.snapshot();

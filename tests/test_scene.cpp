@@ -54,6 +54,9 @@ TEST(Scene, ShippedDefaultScene) {
   EXPECT_TRUE(s.program.decompress);
   EXPECT_DOUBLE_EQ(s.inertial_time(), 1.0);
   EXPECT_DOUBLE_EQ(s.force_scale(), 1.0);
+  // The published protocol's cell: 1/12 of the grains' mass (docs/VALIDATION.md).
+  EXPECT_TRUE(s.numerics.cell_mass_per_sample);
+  EXPECT_NEAR(s.numerics.cell_mass, 1.0 / 12.0, 1e-15);
 }
 
 TEST(Scene, ShippedCohesionlessScene) {
@@ -359,6 +362,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{
             "ZeroInertiaNumber", "[numerics]\ninertia_number = 0\n" + P, {"numerics.inertia_number = 0", "(0, inf)"}},
         BadInput{"ZeroCellMass", "[numerics]\ncell_mass = 0\n" + P, {"numerics.cell_mass = 0", "(0, inf)"}},
+        BadInput{"CellMassUnit",
+                 "[numerics]\ncell_mass_unit = \"kg\"\n" + P,
+                 {"numerics.cell_mass_unit = \"kg\"", "\"F1_T0\" | \"sample\""}},
         BadInput{
             "NegativeCellDamping", "[numerics]\ncell_damping = -1\n" + P, {"numerics.cell_damping = -1", "[0, inf)"}},
         BadInput{

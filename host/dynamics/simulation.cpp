@@ -27,7 +27,7 @@ EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool str
                               stress_controlled);
 }
 
-CellControlSettings stress_control_for(const Scene& scene, double pressure) {
+CellControlSettings stress_control_for(const Scene& scene, double pressure, const ParticleSnapshot& grains) {
   CellControlSettings s;
   s.mode = CellControlSettings::Mode::stress;
   s.pressure = pressure;
@@ -35,8 +35,13 @@ CellControlSettings stress_control_for(const Scene& scene, double pressure) {
   at_p.program.pressure = pressure;
   const double t0 = at_p.inertial_time();
   // Mass unit of the cell: (F1 / a) T0^2, so that a stress error of order F1 / a changes the
-  // strain rate by order 1 / T0 in a time T0, whatever P and N (docs/NUMERICS.md).
-  s.mass = scene.numerics.cell_mass * scene.force_scale(pressure) / scene.grains.d_max * t0 * t0;
+  // strain rate by order 1 / T0 in a time T0, whatever P and N; or the grains' total mass
+  // (docs/NUMERICS.md, "Stress control").
+  double sample_mass = 0.0;
+  for (double m : grains.mass) sample_mass += m;
+  const double unit =
+      scene.numerics.cell_mass_per_sample ? sample_mass : scene.force_scale(pressure) / scene.grains.d_max * t0 * t0;
+  s.mass = scene.numerics.cell_mass * unit;
   s.max_strain_rate = scene.numerics.inertia_number / t0;
   s.damping = scene.numerics.cell_damping / t0;
   return s;
@@ -59,8 +64,10 @@ Simulation::Simulation(const Scene& scene, const SystemState& state, bool has_fo
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) stress_[a][b] = state.stress[a][b];
   } else {
-    totals_ = core_.evaluate(periodic_cell_of(cell_));
+    const PeriodicCell now = periodic_cell_of(cell_);
+    totals_ = core_.evaluate(now);
     update_stress();
+    set_response(now);
     check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // finite_watchdog.hpp
   }
 }
@@ -68,6 +75,13 @@ Simulation::Simulation(const Scene& scene, const SystemState& state, bool has_fo
 void Simulation::set_cell_control(const CellControlSettings& settings) {
   control_ = CellControl(settings);
   if (settings.mode == CellControlSettings::Mode::stress) pressure_ = settings.pressure;
+}
+
+void Simulation::set_response(const PeriodicCell& evaluated) {
+  for (int a = 0; a < 2; ++a) {
+    response_.strain_rate[a] = evaluated.strain_rate[a];
+    for (int b = 0; b < 2; ++b) response_.viscous[a][b] = totals_.viscous[a][b];
+  }
 }
 
 void Simulation::update_stress() {
@@ -88,14 +102,16 @@ StepRequest Simulation::begin_step() {
   StepRequest r;
   r.core = &core_;
   r.dt = dt_;
-  control_.begin_step(cell_, stress_, dt_, r.mid, r.after);
+  control_.begin_step(cell_, stress_, response_, dt_, r.mid, r.after);
+  last_mid_ = r.mid;
   return r;
 }
 
 void Simulation::end_step(const StepTotals& totals) {
   totals_ = totals;
   update_stress();
-  control_.end_step(cell_, stress_, dt_);
+  set_response(last_mid_);  // the pair forces took the mid-step strain rates
+  control_.end_step(cell_, stress_, response_, dt_);
   ++step_;
   time_ += dt_;
   check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // before anything is recorded

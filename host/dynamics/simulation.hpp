@@ -84,6 +84,7 @@ class Simulation {
   friend class Relaxation;
   void run(SteppingTask& task);  // alone, or with the lockstep's other samples
   void update_stress();
+  void set_response(const PeriodicCell& evaluated);  // after a force evaluation at these strain rates
   void record_row();
 
   DemCore core_;
@@ -93,6 +94,11 @@ class Simulation {
   CellState cell_;
   StepTotals totals_;
   double stress_[2][2] = {{0, 0}, {0, 0}};
+  // How stress_ answers the strain rates (cell_control.hpp); none known at a restart, before the
+  // first step: a saved state carries no dashpot response, and a resumed run must step as the
+  // uninterrupted one does.
+  StressResponse response_;
+  PeriodicCell last_mid_;  // the cell of the step under way, at mid-step
   double pressure_ = 0.0;
   double time_ = 0.0, dt_ = 0.0, grain_area_ = 0.0;
   long long step_ = 0;
@@ -103,6 +109,6 @@ class Simulation {
 // The equilibrium criterion of a scene at pressure P.
 EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool stress_controlled);
 // Stress control of a scene at pressure P (cap from I_a, mass from cell_mass).
-CellControlSettings stress_control_for(const Scene& scene, double pressure);
+CellControlSettings stress_control_for(const Scene& scene, double pressure, const ParticleSnapshot& grains);
 
 }  // namespace cohdem

@@ -81,7 +81,7 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
   s.pressure = stage.pressure;
   Simulation sim(scene, s, has_forces);
   sim.set_lockstep(lockstep);
-  sim.set_cell_control(stress_control_for(scene, stage.pressure));
+  sim.set_cell_control(stress_control_for(scene, stage.pressure, s.particles));
   const double unit = scene.inertial_time_at(stage.pressure);
   sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * unit);
   const double t_start = sim.time();

@@ -253,6 +253,9 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
   r.positive("skin", n.skin);
   r.positive("inertia_number", n.inertia_number);
   r.positive("cell_mass", n.cell_mass);
+  std::string unit = n.cell_mass_per_sample ? "sample" : "F1_T0";
+  choose(r, "cell_mass_unit", unit, {"F1_T0", "sample"});
+  n.cell_mass_per_sample = unit == "sample";
   r.non_negative("cell_damping", n.cell_damping);
   r.count("check_every", n.check_every, 1);
   if (r.number("local_damping", n.local_damping))
@@ -394,14 +397,20 @@ void check_derived_scales(const Readers& r, const Scene& s) {
   double mass_unit_lo = hi, mass_unit_hi = 0;
   for (double pressure : {p.pressure, top}) {
     const double t0 = s.inertial_time_at(pressure);
-    const double u = s.force_scale(pressure) / a * t0 * t0;
+    // "sample": N disks of the mean mass of diameters uniform in [d_min, a].
+    const double b = s.grains.d_min;
+    const double u = n.cell_mass_per_sample ? s.sample.n * s.grains.mass_max * (a * a + a * b + b * b) / (3 * a * a)
+                                            : s.force_scale(pressure) / a * t0 * t0;
     mass_unit_lo = std::min(mass_unit_lo, u);
     mass_unit_hi = std::max(mass_unit_hi, u);
   }
   const double cell_mass_lo = lo / mass_unit_lo, cell_mass_hi = hi / mass_unit_hi;
   r.numerics.require(n.cell_mass >= cell_mass_lo && n.cell_mass <= cell_mass_hi, "cell_mass", n.cell_mass,
                      fmt::format("[{:.4g}, {:.4g}] for these pressures", cell_mass_lo, cell_mass_hi),
-                     "the cell's mass, cell_mass (F1 / a) T0^2, must be a finite number above zero at every pressure");
+                     n.cell_mass_per_sample
+                         ? "the cell's mass, cell_mass times the sample's mass, must be a finite number above zero"
+                         : "the cell's mass, cell_mass (F1 / a) T0^2, must be a finite number above zero at every "
+                           "pressure");
   r.numerics.require(n.cell_damping / t0_short <= hi, "cell_damping", n.cell_damping,
                      fmt::format("[0, {:.4g}]", hi * t0_short), "cell_damping / T0 must be finite");
   r.numerics.require(n.local_damping_settle_time * t0_long <= hi, "local_damping_settle_time",
@@ -494,7 +503,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
       reader("program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
                          "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure", "moduli",
                          "moduli_geometric"});
-  const TableReader numerics = reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_damping",
+  const TableReader numerics = reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_mass_unit", "cell_damping",
                                                    "check_every", "local_damping", "local_damping_settle_time"});
   read_numerics(numerics, s.material, s.grains, s.numerics);
   check_cell_holds_cutoff(sample, material, numerics, s);

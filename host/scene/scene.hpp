@@ -75,7 +75,13 @@ struct NumericsSpec {
   double dt_fraction = 0.05;     // [numerics] dt_fraction: dt / sqrt(m_min / K_N), in (0, stability]
   double skin = 0.1;             // [numerics] skin: Verlet skin in units of a, > 0
   double inertia_number = 0.05;  // [numerics] I_a = eps_dot_max T0, > 0
-  double cell_mass = 1.0;        // [numerics] cell_mass: in units of (F1 / a) T0^2, > 0
+  // [numerics] cell_mass: in units of cell_mass_unit, > 0. The default is inside the massless
+  // limit of the stress control, where the states no longer depend on it (docs/ACCURACY.md).
+  double cell_mass = 0.01;
+  // [numerics] cell_mass_unit = "F1_T0" ((F1 / a) T0^2: the cell's response to a stress error
+  // independent of N and P) | "sample" (the total mass of the grains: an inertia that grows with
+  // the sample, as the mass of grains pushed by walls does; docs/NUMERICS.md "Stress control").
+  bool cell_mass_per_sample = false;
   double cell_damping = 0.0;     // [numerics] cell_damping: >= 0, in units of 1/T0
   int check_every = 100;         // [numerics] check_every: steps between equilibrium checks >= 1
   // [numerics] local_damping in [0, 1): local (non-viscous) damping of the relaxations towards

@@ -114,6 +114,7 @@ BOOLEANS = [("program", "decompress"), ("program", "moduli"), ("program", "modul
             ("output", "render"), ("analysis", "at_end")]
 WORDS = {("sample", "type"): ['"type3"', '""', "[]", '["type1", 1]', "1"],
          ("program", "type"): ['"shear"', "1"], ("program", "on_failure"): ['"retry"', "true"],
+         ("numerics", "cell_mass_unit"): ['"kg"', '""', "1"],
          ("output", "directory"): ['""', "1", '["out"]']}
 
 
