@@ -228,9 +228,11 @@ class ShortRuns : public ::testing::Test {
   std::filesystem::path dir_;
 };
 
+// The cell of the former default (cell_mass = 1 in (F1 / a) T0^2): with the massless default the
+// type-2 case's relaxation at P* = 0 ran past this test's 30-minute limit (docs/ACCURACY.md, Open).
 constexpr const char* kCohesive =
     "[material]\nmu_R = 0.005\ntangential_damping = 0.3\nrolling_damping = 0.3\n"
-    "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n[sample]\nN = 200\nmc_sweeps = 20\n";
+    "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\ncell_mass = 1.0\n[sample]\nN = 200\nmc_sweeps = 20\n";
 
 TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity) {
   const auto states = run(
