@@ -29,7 +29,8 @@ void CellControl::stress_kick(CellState& cell, const double stress[2][2], const 
     const double l = cell.length[a];
     e[a] = cell.rate[a] / l;
     diag[a] = settings_.mass * l * l / h;
-    rhs[a] = diag[a] * e[a] + area * (stress[a][a] - settings_.pressure) - settings_.mass * settings_.damping * l * l * e[a];
+    rhs[a] =
+        diag[a] * e[a] + area * (stress[a][a] - settings_.pressure) - settings_.mass * settings_.damping * l * l * e[a];
     for (int b = 0; b < 2; ++b) rhs[a] += w[a][b] * response.strain_rate[b];
   }
   const double m00 = diag[0] + w[0][0], m11 = diag[1] + w[1][1], m01 = w[0][1];

@@ -503,8 +503,9 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
       reader("program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",
                          "decompress", "decompression_steps_per_decade", "cycles", "max_time", "on_failure", "moduli",
                          "moduli_geometric"});
-  const TableReader numerics = reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_mass_unit", "cell_damping",
-                                                   "check_every", "local_damping", "local_damping_settle_time"});
+  const TableReader numerics =
+      reader("numerics", {"dt_fraction", "skin", "inertia_number", "cell_mass", "cell_mass_unit", "cell_damping",
+                          "check_every", "local_damping", "local_damping_settle_time"});
   read_numerics(numerics, s.material, s.grains, s.numerics);
   check_cell_holds_cutoff(sample, material, numerics, s);
   read_program(program, s.material, s.grains, s.program);
