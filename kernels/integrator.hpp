@@ -68,7 +68,8 @@ struct KickAndDriftKernel : KickKernel<KickAndDriftKernel> {
 
 // Gathers per-pair forces onto the disks in fixed order, then the second half-kick; fills the
 // kinetic energies (with the spin energy of disks free of any interaction apart), the momentum
-// and mass, and the largest unbalanced force and moment of the chunk partials.
+// and mass, the virial and its dashpot response (StepTotals::viscous), and the largest
+// unbalanced force and moment of the chunk partials.
 struct GatherAndKickKernel : KickKernel<GatherAndKickKernel> {
   PeriodicCell mid;
   Vec2View fp, rp;

@@ -22,6 +22,12 @@ namespace {
 using namespace scene_detail;
 
 constexpr double kPi = 3.14159265358979323846;
+
+double mean_square_diameter(const GrainsSpec& g) {  // diameters uniform in [d_min, d_max]
+  const double a = g.d_max, b = g.d_min;
+  return (a * a + a * b + b * b) / 3.0;
+}
+
 constexpr double kHexagonalPacking = 0.9069;  // pi / (2 sqrt 3): no disk packing is denser
 constexpr int kMaxDisks = 100000000;
 
@@ -269,8 +275,8 @@ void read_numerics(const TableReader& r, const MaterialSpec& m, const GrainsSpec
 // cutoff that not even the most disks allowed satisfy names its own key.
 void check_cell_holds_cutoff(const TableReader& sample, const TableReader& material, const TableReader& numerics,
                              const Scene& s) {
-  const double a = s.grains.d_max, b = s.grains.d_min;
-  const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
+  const double a = s.grains.d_max;
+  const double mean_area = kPi / 4.0 * mean_square_diameter(s.grains);
   const double d0 = s.material.f0 > 0 ? s.material.d0 : 0.0;
   const double cutoff = s.neighbor_cutoff();
   const double fewest = s.fewest_disks();
@@ -397,9 +403,8 @@ void check_derived_scales(const Readers& r, const Scene& s) {
   double mass_unit_lo = hi, mass_unit_hi = 0;
   for (double pressure : {p.pressure, top}) {
     const double t0 = s.inertial_time_at(pressure);
-    // "sample": N disks of the mean mass of diameters uniform in [d_min, a].
-    const double b = s.grains.d_min;
-    const double u = n.cell_mass_per_sample ? s.sample.n * s.grains.mass_max * (a * a + a * b + b * b) / (3 * a * a)
+    // "sample": N disks of the mean mass, m <d^2> / a^2.
+    const double u = n.cell_mass_per_sample ? s.sample.n * s.grains.mass_max * mean_square_diameter(s.grains) / (a * a)
                                             : s.force_scale(pressure) / a * t0 * t0;
     mass_unit_lo = std::min(mass_unit_lo, u);
     mass_unit_hi = std::max(mass_unit_hi, u);
@@ -567,8 +572,7 @@ double Scene::neighbor_cutoff() const {
 }
 
 double Scene::fewest_disks() const {
-  const double a = grains.d_max, b = grains.d_min;
-  const double mean_area = kPi / 4.0 * (a * a + a * b + b * b) / 3.0;  // diameters uniform in [b, a]
+  const double mean_area = kPi / 4.0 * mean_square_diameter(grains);
   const double cutoff = neighbor_cutoff();
   return std::ceil(kHexagonalPacking * 4.0 * cutoff * cutoff / mean_area);
 }
