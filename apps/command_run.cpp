@@ -105,8 +105,15 @@ void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   }
   for (SampleType t : s.sample.types) {
     const std::vector<Stage> plan = sample_plan(s, t);
-    fmt::print("  {}: {} states: {} ... {}\n", sample_type_name(t), plan.size(), plan[first_program_stage(plan)].label,
-               plan.back().label);
+    // The preparation's readings (docs/VALIDATION.md): how the type-2 agitation and the gas move.
+    std::string start;
+    if (t == SampleType::type2)
+      start = fmt::format(" (agitation V0 = {} V*, {})", s.sample.v0,
+                          s.sample.agitate_rotation ? "translation and rotation" : "translation only");
+    if (t == SampleType::cohesionless)
+      start = s.sample.gas_v0 > 0 ? fmt::format(" (a gas, V0 = {} a / T0)", s.sample.gas_v0) : " (from rest)";
+    fmt::print("  {}: {} states: {} ... {}{}\n", sample_type_name(t), plan.size(),
+               plan[first_program_stage(plan)].label, plan.back().label, start);
   }
   fmt::print("  program: {} = {:.4g} to {:.4g}, {} steps per decade{}, budget {} T0 per state\n", s.pressure_name(),
              s.reduced_pressure(s.program.pressure), s.reduced_pressure(s.program.max_pressure),

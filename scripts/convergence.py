@@ -37,10 +37,12 @@ FAMILIES = {
     "type1_R": {"sample": {"type": "type1"}, "material": {"mu_R": 0.005}},
     "type2": {"sample": {"type": "type2"}, "material": {"mu_R": 0.0}},
     "type2_R": {"sample": {"type": "type2"}, "material": {"mu_R": 0.005}},
-    "cohesionless": {"sample": {"type": "cohesionless"}, "material": {"F0": 0.0, "mu_R": 0.0},
+    # "The fluid as a granular gas" (MODEL.md section 6): a gas that moves, as in
+    # scenes/cohesionless_cycle.toml (docs/VALIDATION.md); the setting "gas_0" starts it at rest.
+    "cohesionless": {"sample": {"type": "cohesionless", "gas_V0_over_VP": 10.0}, "material": {"F0": 0.0, "mu_R": 0.0},
                      "program": {"P_over_KN": 1e-5, "P_over_KN_max": 1.33e-3}},
-    "cohesionless_R": {"sample": {"type": "cohesionless"}, "material": {"F0": 0.0, "mu_R": 0.005},
-                       "program": {"P_over_KN": 1e-5, "P_over_KN_max": 1.33e-3}},
+    "cohesionless_R": {"sample": {"type": "cohesionless", "gas_V0_over_VP": 10.0},
+                       "material": {"F0": 0.0, "mu_R": 0.005}, "program": {"P_over_KN": 1e-5, "P_over_KN_max": 1.33e-3}},
 }
 
 # Numerical settings, each a change of the shipped numerics (scenes/default.toml).
@@ -101,6 +103,15 @@ SETTINGS = {
     **{f"sample_mass_{m:g}": {"numerics": {"cell_mass_unit": "sample", "cell_mass": m}}
        for m in (0.0208, 0.0417, 0.0833, 0.167, 0.333)},
     "I_a_0.01": {"numerics": {"inertia_number": 0.01}},
+    # Readings of MODEL.md section 6 that its text leaves open (docs/VALIDATION.md): the type-2
+    # agitation spinning the disks too, and a cohesionless gas that moves as its compression starts.
+    "rotation": {"sample": {"agitation": "translation_rotation"}},
+    # The published cell, perturbed by k parts in 10^6: the same aggregate (the aggregation runs in a
+    # fixed cell), a trajectory that differs from the stress control on. The spread of these is the
+    # spread that the compression from P* = 0 makes of one aggregate (docs/VALIDATION.md).
+    **{f"perturbed_{k}": {"numerics": {"cell_mass_unit": "sample", "cell_mass": (1.0 + k * 1e-6) / 12.0}}
+       for k in range(1, 6)},
+    **{f"gas_{v:g}": {"sample": {"gas_V0_over_VP": v}} for v in (0.0, 1.0, 3.0, 10.0, 30.0)},
     # The two stress controls of docs/SCENES.md: the massless limit (the built-in default) and the
     # published protocol of the shipped scenes (as "shipped", named).
     "massless": {"numerics": {"cell_mass": 0.01, "cell_mass_unit": "F1_T0"}},

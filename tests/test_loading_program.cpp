@@ -124,6 +124,31 @@ TEST(Preparation, MaxwellVelocitiesHaveZeroMomentumAndTheMeanSquare) {
   EXPECT_NEAR(px / m, 0.0, 1e-14);
   EXPECT_NEAR(py / m, 0.0, 1e-14);
   EXPECT_NEAR(v2 / p.size(), 0.09, 1e-12);
+  for (int k = 0; k < p.size(); ++k) EXPECT_EQ(p.omega[k], 0.0);
+}
+
+// sample.agitation = "translation_rotation": the same translations, and rotations in
+// equipartition, <I omega^2> = <m |v|^2> / 2 (5000 disks: a relative sampling error near 2%).
+TEST(Preparation, MaxwellRotationsAreInEquipartitionAndLeaveTheTranslations) {
+  SystemState a = hard_disk_fluid(GrainsSpec{}, 5000, 0.3, 4, 0), b = a;
+  maxwell_velocities(a.particles, 0.3, 4);
+  maxwell_velocities(b.particles, 0.3, 4, /*rotation=*/true);
+  const ParticleSnapshot& p = b.particles;
+  EXPECT_EQ(a.particles.vx, p.vx);
+  EXPECT_EQ(a.particles.vy, p.vy);
+  double translation = 0, rotation = 0, spin = 0, inertia = 0;
+  for (int k = 0; k < p.size(); ++k) {
+    const double moment = p.mass[k] * p.diameter[k] * p.diameter[k] / 8.0;
+    translation += p.mass[k] * (p.vx[k] * p.vx[k] + p.vy[k] * p.vy[k]);
+    rotation += moment * p.omega[k] * p.omega[k];
+    spin += moment * p.omega[k];
+    inertia += moment;
+  }
+  EXPECT_NEAR(rotation / translation, 0.5, 0.05);
+  // No preferred sense of rotation: the mean angular velocity, weighted by inertia, is within
+  // 4 standard errors of zero.
+  const double omega_rms = std::sqrt(rotation / inertia);
+  EXPECT_LT(std::abs(spin / inertia), 4.0 * omega_rms / std::sqrt(double(p.size())));
 }
 
 TEST(Preparation, ClusterCountUnionsThroughPairs) {
@@ -268,6 +293,40 @@ TEST_F(ShortRuns, CohesionlessCycleIsNearlyReversible) {
   EXPECT_GT(states[3].summary.phi, states[1].summary.phi);
   EXPECT_NEAR(states[5].summary.phi, states[1].summary.phi, 0.01);
   EXPECT_NEAR(states[4].summary.phi, states[2].summary.phi, 0.01);
+}
+
+// sample.gas_V0_over_VP: the cohesionless compression starts from a gas whose kinetic energy (10
+// steps in, 0.0016 T0: few collisions yet) is that of its Maxwell velocities, sum m |v|^2 / 2 with
+// <|v|^2> = (gas_V0_over_VP a / T0)^2; at rest, the energy that the first steps give the disks
+// is far below that. (That the gas then reaches its equilibrium: docs/VALIDATION.md's runs.)
+TEST_F(ShortRuns, CohesionlessGasStartsWithItsMaxwellEnergy) {
+  for (const double gas : {0.0, 10.0}) {
+    std::filesystem::remove_all(dir_);
+    Scene s =
+        scene_of(fmt::format("[material]\nF0 = 0\n[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\n"
+                             "[sample]\nN = 100\n"
+                             "mc_sweeps = 20\ngas_V0_over_VP = {}\n[program]\nP_over_KN = 1e-5\nmax_time = 0.1\n"
+                             "on_failure = \"continue\"\n"
+                             "[output]\nprogress_seconds = 1e9\ntimeseries_every = 10\n",
+                             gas));
+    s.output.directory = dir_.string();
+    const SampleId id{SampleType::cohesionless, 1};
+    const SampleOutcome out = run_sample(s, id, {});
+    ASSERT_TRUE(out.complete) << out.message;
+    const std::string path = sample_file(s, id);
+    const StateRecord fluid = RunFile::read_state(path, 0);
+    const std::vector<TimeSeriesRow> rows = RunFile::read_timeseries(path);
+    ASSERT_FALSE(rows.empty());
+    double mass = 0;
+    for (double m : fluid.state.particles.mass) mass += m;
+    const double v0 = 10.0 * s.grains.d_max / s.inertial_time();  // the gas's V0 = 10 V_P
+    const double maxwell = 0.5 * mass * v0 * v0;
+    if (gas > 0) {
+      EXPECT_NEAR(rows.front().kinetic / maxwell, 1.0, 0.3);  // 100 disks: ~14% sampling error
+    } else {
+      EXPECT_LT(rows.front().kinetic, 1e-6 * maxwell);
+    }
+  }
 }
 
 // A state that misses equilibrium within its budget is saved marked as such; the sample stops

@@ -308,6 +308,17 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"ZeroSamples", "[sample]\nsamples = 0\n" + P, {"sample.samples = 0", "[1,"}},
         BadInput{"NegativeSweeps", "[sample]\nmc_sweeps = -1\n" + P, {"sample.mc_sweeps = -1", "[0,"}},
         BadInput{"ZeroV0", "[sample]\nV0_over_Vstar = 0\n" + P, {"sample.V0_over_Vstar = 0", "(0, inf)"}},
+        BadInput{"Agitation",
+                 "[sample]\nagitation = \"spin\"\n" + P,
+                 {"sample.agitation = \"spin\"", "\"translation\" | \"translation_rotation\""}},
+        BadInput{"NegativeGasAgitation",
+                 "[sample]\nV0_over_Vstar = 1\ngas_V0_over_VP = -1\n" + P,
+                 {"sample.gas_V0_over_VP = -1", "[0, inf)"}},
+        // sqrt(P / K_N) = 0.01: collisions at 11 V_P overlap by 0.11 a, above 0.1 a.
+        BadInput{"GasTooFast",
+                 "[material]\nF0 = 0\n[sample]\ntype = \"cohesionless\"\ngas_V0_over_VP = 11\n[program]\n"
+                 "P_over_KN = 1e-4\n",
+                 {"sample.gas_V0_over_VP = 11", "[0, 10]", "overlap by 0.11 a"}},
         BadInput{"TopBelowStart",
                  "[program]\nP_star = 0.1\nP_star_max = 0.01\n",
                  {"program.P_star_max = 0.01", "[program.P_star = 0.1, 1e+300]"}},

@@ -84,7 +84,7 @@ SystemState hard_disk_fluid(const GrainsSpec& grains, int n, double phi, std::ui
   return st;
 }
 
-void maxwell_velocities(ParticleSnapshot& p, double v0, std::uint64_t seed) {
+void maxwell_velocities(ParticleSnapshot& p, double v0, std::uint64_t seed, bool rotation) {
   UniformRandom rng(seed ^ 0x9E3779B97F4A7C15ull);
   const int n = p.size();
   auto gaussian = [&] {  // Box-Muller; 1 - u avoids log(0)
@@ -111,6 +111,11 @@ void maxwell_velocities(ParticleSnapshot& p, double v0, std::uint64_t seed) {
     p.vx[k] *= scale;
     p.vy[k] *= scale;
   }
+  // Drawn after the translations, so that these are the same with rotation or without.
+  // Equipartition: the one rotational degree of freedom carries half the translational energy,
+  // <I omega^2> = m V0^2 / 2 with I = m d^2 / 8, i.e. omega of standard deviation 2 V0 / d.
+  if (rotation)
+    for (int k = 0; k < n; ++k) p.omega[k] = gaussian() * 2.0 * v0 / p.diameter[k];
 }
 
 int cluster_count(int n, const ContactSnapshot& c) {

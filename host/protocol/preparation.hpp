@@ -14,8 +14,10 @@ namespace cohdem {
 // SceneError, naming sample.phi, if random addition cannot reach phi.
 SystemState hard_disk_fluid(const GrainsSpec& grains, int n, double phi, std::uint64_t seed, int sweeps);
 
-// Gaussian velocities with zero total momentum and <|v|^2> = v0^2 (mean over the disks).
-void maxwell_velocities(ParticleSnapshot& particles, double v0, std::uint64_t seed);
+// Gaussian velocities with zero total momentum and <|v|^2> = v0^2 (mean over the disks); with
+// `rotation`, Gaussian angular velocities too, in equipartition (<I omega^2> = m v0^2 / 2), else
+// none.
+void maxwell_velocities(ParticleSnapshot& particles, double v0, std::uint64_t seed, bool rotation = false);
 
 // Number of clusters of disks connected through interacting pairs (every pair listed in the
 // snapshot interacts: h < D0); isolated disks count as clusters of one.

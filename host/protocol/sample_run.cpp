@@ -40,7 +40,7 @@ StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemS
                       std::vector<TimeSeriesRow>& rows) {
   const auto t0 = Clock::now();
   const double v_star = std::sqrt(scene.material.f0 * scene.material.d0 / scene.grains.mass_max);
-  maxwell_velocities(start.particles, scene.sample.v0 * v_star, seed);
+  maxwell_velocities(start.particles, scene.sample.v0 * v_star, seed, scene.sample.agitate_rotation);
   Simulation sim(scene, start, /*has_forces=*/false);
   sim.set_lockstep(lockstep);
   const double unit = scene.inertial_time();
@@ -184,6 +184,12 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
           rec = aggregate(scene, stage, k, state, id.seed, report, cb.progress_seconds, cb.lockstep, rows);
           break;
         case Stage::Kind::relax:
+          // A cohesionless gas that moves (sample.gas_V0_over_VP): Maxwell velocities at the
+          // velocity scale of its pressure, a sqrt(P / m) = a / T0, as its compression starts.
+          if (k == 1 && id.type == SampleType::cohesionless && scene.sample.gas_v0 > 0)
+            maxwell_velocities(state.particles,
+                               scene.sample.gas_v0 * scene.grains.d_max / scene.inertial_time_at(stage.pressure),
+                               id.seed);
           rec = relax(scene, stage, k, state, has_forces, report, cb.progress_seconds, cb.lockstep, rows);
           break;
       }

@@ -150,6 +150,12 @@ void read_sample(const TableReader& r, const MaterialSpec& m, SampleSpec& s) {
   r.count("samples", s.samples, 1);
   r.count("mc_sweeps", s.mc_sweeps, 0);
   r.positive("V0_over_Vstar", s.v0);
+  // Readings of MODEL.md section 6 that its text leaves open (docs/VALIDATION.md measures them):
+  // the type-2 agitation with or without rotation, and a cohesionless gas that moves.
+  std::string agitation = s.agitate_rotation ? "translation_rotation" : "translation";
+  choose(r, "agitation", agitation, {"translation", "translation_rotation"});
+  s.agitate_rotation = agitation == "translation_rotation";
+  r.non_negative("gas_V0_over_VP", s.gas_v0);
   r.positive("aggregation_time", s.aggregation_time);
   // The disks of a LAMMPS data file instead of the hard-disk fluid (host/protocol/sample_file.hpp
   // reads and checks it); N, phi and the sweeps are then the file's, not the scene's.
@@ -307,6 +313,7 @@ void check_cell_holds_cutoff(const TableReader& sample, const TableReader& mater
 constexpr double kMaxStepsPerState = 1e13;  // time steps in a state's budget (and the aggregation's)
 constexpr double kMaxStepOverT0 = 0.1;      // dt / T0: T0 spans at least 10 time steps
 constexpr double kMaxStrainPerStep = 0.01;  // I_a dt / T0: the strain-rate cap over one step
+constexpr double kMaxGasOverlap = 0.1;      // a cohesionless gas's collisions, rms overlap over a
 
 struct Readers {
   const TableReader& material;
@@ -398,6 +405,19 @@ void check_derived_scales(const Readers& r, const Scene& s) {
         fmt::format("{} time steps of dt = {:.4g}, {}; at most {:g} steps",
                     std::isfinite(aggregation_steps) ? fmt::format("{:.3g}", aggregation_steps) : "over 1e+308", dt,
                     t0_text, kMaxStepsPerState));
+  // A moving cohesionless gas: two disks that meet at the rms relative velocity overlap by
+  // V0 sqrt(m / K_N) = gas_V0_over_VP a sqrt(P / K_N); a contact law for small overlaps asks that
+  // this stay below 0.1 a.
+  const bool cohesionless =
+      std::find(s.sample.types.begin(), s.sample.types.end(), SampleType::cohesionless) != s.sample.types.end();
+  const double gas_overlap = s.sample.gas_v0 * std::sqrt(p.pressure / m.k_n);
+  if (cohesionless && !(gas_overlap <= kMaxGasOverlap))
+    r.sample.require(false, "gas_V0_over_VP", s.sample.gas_v0,
+                     fmt::format("[0, {:.4g}] at program.{} = {}", kMaxGasOverlap / std::sqrt(p.pressure / m.k_n),
+                                 start_key, p.pressure / scale),
+                     fmt::format("two disks of the gas meeting at its rms velocity would overlap by {:.3g} a, at most "
+                                 "{} a",
+                                 gas_overlap, kMaxGasOverlap));
   // The cell's inertia, damping and the damping gate's time at every pressure of the program.
   const double lo = 1e-300, hi = 1e300;
   double mass_unit_lo = hi, mass_unit_hi = 0;
@@ -501,8 +521,8 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
   read_grains(reader("grains", {"d_max", "d_min", "mass_max"}), s.grains);
   s.material.k_t = tangential_stiffness(s.material);
   s.material.k_r = rolling_stiffness(s.material, s.grains);
-  const TableReader sample = reader(
-      "sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar", "aggregation_time", "from"});
+  const TableReader sample = reader("sample", {"type", "N", "phi", "seed", "samples", "mc_sweeps", "V0_over_Vstar",
+                                               "agitation", "gas_V0_over_VP", "aggregation_time", "from"});
   read_sample(sample, s.material, s.sample);
   const TableReader program =
       reader("program", {"type", "P_star", "P_over_KN", "P", "P_star_max", "P_over_KN_max", "P_max", "steps_per_decade",

@@ -51,6 +51,8 @@ struct SampleSpec {
   int samples = 1;                // [sample] samples >= 1: seeds seed, seed + 1, ...
   int mc_sweeps = 200;            // [sample] mc_sweeps >= 0: hard-disk Monte Carlo sweeps of the fluid
   double v0 = 9.5;                // [sample] V0_over_Vstar > 0: type 2 agitation, V0 / V*
+  bool agitate_rotation = false;  // [sample] agitation = "translation" | "translation_rotation" (type 2)
+  double gas_v0 = 0.0;            // [sample] gas_V0_over_VP >= 0: cohesionless gas, V0 / (a sqrt(P / m))
   double aggregation_time = 5e3;  // [sample] aggregation_time > 0: type 2 budget, units of T0
   std::string from;               // [sample] from: a LAMMPS data file as the fluid, relative to the scene file
 };
@@ -82,8 +84,8 @@ struct NumericsSpec {
   // independent of N and P) | "sample" (the total mass of the grains: an inertia that grows with
   // the sample, as the mass of grains pushed by walls does; docs/NUMERICS.md "Stress control").
   bool cell_mass_per_sample = false;
-  double cell_damping = 0.0;     // [numerics] cell_damping: >= 0, in units of 1/T0
-  int check_every = 100;         // [numerics] check_every: steps between equilibrium checks >= 1
+  double cell_damping = 0.0;  // [numerics] cell_damping: >= 0, in units of 1/T0
+  int check_every = 100;      // [numerics] check_every: steps between equilibrium checks >= 1
   // [numerics] local_damping in [0, 1): local (non-viscous) damping of the relaxations towards
   // equilibrium, never of the type-2 aggregation; 0: Newton's equations unchanged throughout.
   double local_damping = 0.3;
@@ -131,8 +133,8 @@ struct Scene {
 
   // Derived quantities.
   ContactParams contact_params() const;
-  double m_min() const;                // mass of the smallest disk, m (d_min / a)^2
-  double neighbor_cutoff() const;      // d_max + D0 (with adhesion) + skin d_max
+  double m_min() const;            // mass of the smallest disk, m (d_min / a)^2
+  double neighbor_cutoff() const;  // d_max + D0 (with adhesion) + skin d_max
   // The fewest disks whose periodic cell stays twice the neighbor cutoff wide even at the densest
   // packing (the neighbor list's nearest-image convention needs it); a double, since it may
   // exceed any int for extreme grains.

@@ -75,6 +75,7 @@ NUMBERS = {
     ("grains", "mass_max"): ["0", "-1", "1e308", "5e-324"],
     ("sample", "phi"): ["0", "-1", "1e308", "9223372036854775807"],
     ("sample", "V0_over_Vstar"): ["0", "-1"],
+    ("sample", "gas_V0_over_VP"): ["-1"],  # 1e308: refused with a cohesionless base only
     ("sample", "aggregation_time"): ["0", "-1"],
     ("program", "P_star"): ["-1", "1e308"],
     ("program", "max_time"): ["0", "-1", "1e308", "9223372036854775807"],
@@ -115,6 +116,7 @@ BOOLEANS = [("program", "decompress"), ("program", "moduli"), ("program", "modul
 WORDS = {("sample", "type"): ['"type3"', '""', "[]", '["type1", 1]', "1"],
          ("program", "type"): ['"shear"', "1"], ("program", "on_failure"): ['"retry"', "true"],
          ("numerics", "cell_mass_unit"): ['"kg"', '""', "1"],
+         ("sample", "agitation"): ['"rotation"', '""', "true"],
          ("output", "directory"): ['""', "1", '["out"]']}
 
 
@@ -249,6 +251,12 @@ def structure():
     m.append(check("inertia_number_1e3", scene({"numerics": {"inertia_number": "1e3"}}), "numerics.inertia_number"))
     m.append(check("cohesionless_top_1", scene(merge(COHESIONLESS, {"program": {"P_over_KN": "1e-4", "P_over_KN_max": "100"}})),
                    "program.P_over_KN_max"))
+    # A gas whose collisions would overlap by more than 0.1 a (at P/K_N = 1e-4: gas_V0_over_VP <= 10).
+    m.append(check("cohesionless_gas_too_fast", scene(merge(COHESIONLESS, {"sample": {"gas_V0_over_VP": "11"}})),
+                   "sample.gas_V0_over_VP = 11"))
+    m.append(check("cohesionless_gas_1e308", scene(merge(COHESIONLESS, {"sample": {"gas_V0_over_VP": "1e308"}})),
+                   "sample.gas_V0_over_VP"))
+    m.append(check_ok("cohesionless_gas_9", scene(merge(COHESIONLESS, {"sample": {"gas_V0_over_VP": "9"}}))))
     m.append(check("cohesionless_start_tiny", scene(merge(COHESIONLESS, {"program": {"P_over_KN": "1e-300"}})),
                    "program.P_over_KN"))
     m.append(check("K_R_stiff", scene({"material": {"mu_R": "0.1", "K_R": "1e10"}}), "numerics.dt_fraction"))
