@@ -1,5 +1,5 @@
 # The host layer, one library per folder, each over the ones below it (docs/ARCHITECTURE.md,
-# "Layers"; tests/include_layers.py checks that no #include crosses the allowed direction):
+# "Layers"; tests/layers/check_layers.py checks that no #include crosses the allowed direction):
 #
 #   scene, state            over kernels
 #   dynamics, io            over scene and state

@@ -11,13 +11,8 @@ fresh() {
   rm -rf "$work/tree" && mkdir "$work/tree"
   (cd "$src" && cp -r --parents kernels render host "$work/tree/")
 }
-expect_failure() {  # NAME EXPECTED_TEXT
-  if out=$(/usr/bin/python3 "$check" "$work/tree"); then
-    echo "FAIL: the check passed with $1"; exit 1
-  fi
-  grep -qF -- "$2" <<<"$out" || { echo "$out"; echo "FAIL: $1 not named ($2)"; exit 1; }
-  echo "caught: $1"
-}
+# shellcheck source=../expect_caught.sh
+source "$src/tests/expect_caught.sh"
 fresh
 /usr/bin/python3 "$check" "$work/tree" > /dev/null || { echo "FAIL: the clean copy does not pass"; exit 1; }
 
