@@ -79,8 +79,10 @@ cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host cohdem:
 # The default scene, shortened, through the command-line program.
 add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh
          $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
-set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 900
-                     PROCESSORS 2)
+# One thread: its 150 disks run 1.7 times slower on 2 (the fork-join of each kernel outweighs
+# its work; docs/PERFORMANCE.md, "Threads per sample"), and determinism across thread counts has
+# tests of its own.
+set_tests_properties(e2e_default_scene PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" TIMEOUT 900)
 # A campaign in worker processes and over 2 MPI ranks: bitwise the one-process run, resumed
 # after a rank is killed (skipped, exit 77, without MPI).
 add_test(NAME campaign_processes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_processes.sh $<TARGET_FILE:cohdem>
@@ -145,8 +147,8 @@ target_link_libraries(test_loading_program PRIVATE cohdem_test_main cohdem_proto
 target_compile_options(test_loading_program PRIVATE ${COHDEM_WARNINGS})
 target_compile_definitions(test_loading_program PRIVATE COHDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME test_loading_program COMMAND test_loading_program)
-set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2;OMP_PROC_BIND=false" TIMEOUT 1800
-                     PROCESSORS 2)
+# One thread, as e2e_default_scene: samples of 100-200 disks.
+set_tests_properties(test_loading_program PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false" TIMEOUT 1800)
 # The stress control's own parameter at its limit (docs/VALIDATION.md): the first state of small
 # type-1 samples under two light cells moves by less than the scatter between seeds.
 # `ctest -L validation`.

@@ -12,9 +12,12 @@ cohdem=$1
 src=$2
 source "$src/tests/script_setup.sh"
 
+# The layouts are compared bit for bit, whatever the tolerances: 100 times looser ones end each
+# sample in a fifth of the time.
 scene() {  # scene OUTPUT_DIRECTORY
   sed -e 's/^seed = 1/seed = 1\nsamples = 4/' -e "s#^directory = .*#directory = \"$1\"#" \
     "$src/scenes/cohesionless_small.toml"
+  printf '[equilibrium]\nforce = 1e-3\nmoment = 1e-3\nstress = 1e-3\nkinetic = 5e-6\n'
 }
 same_as_reference() {  # same_as_reference DIR WHAT
   for s in 1 2 3 4; do
