@@ -38,8 +38,11 @@ max_time = 2000
 )"));
 }
 
+// The shipped time step (the built-in default's twice): half the steps for the same physics.
 TEST(StressControl, CohesiveDisksReachPStar0p1) {
   expect_equilibrated_at_pressure(scene_of(R"(
+[numerics]
+dt_fraction = 0.1
 [sample]
 N = 200
 phi = 0.36
