@@ -186,7 +186,7 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
         case Stage::Kind::relax:
           // A cohesionless gas that moves (sample.gas_V0_over_VP): Maxwell velocities at the
           // velocity scale of its pressure, a sqrt(P / m) = a / T0, as its compression starts.
-          if (k == 1 && id.type == SampleType::cohesionless && scene.sample.gas_v0 > 0)
+          if (id.type == SampleType::cohesionless && plan[k - 1].kind == Stage::Kind::fluid && scene.sample.gas_v0 > 0)
             maxwell_velocities(state.particles,
                                scene.sample.gas_v0 * scene.grains.d_max / scene.inertial_time_at(stage.pressure),
                                id.seed);
