@@ -23,7 +23,6 @@ add_library(cohdem_observers STATIC state_observers.cpp)
 target_link_libraries(cohdem_observers PUBLIC cohdem_protocol PRIVATE cohdem_elastic cohdem_analysis cohdem_pictures)
 target_compile_options(cohdem_observers PRIVATE ${COHDEM_WARNINGS})
 target_link_libraries(cohdem PRIVATE cohdem_host cohdem_observers)
-target_compile_definitions(cohdem PRIVATE COHDEM_WITH_HOST)
 # MPI ensembles (ensemble.hpp) where an MPI is found; without it the program is one process.
 if(COHDEM_MPI)
   target_link_libraries(cohdem PRIVATE MPI::MPI_CXX)

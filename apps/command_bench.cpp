@@ -173,7 +173,6 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
                   "local damping lambda of the kicks, as in the relaxations of the shipped scenes (0.3)")
       ->capture_default_str()
       ->check(finite_in(0.0, 0.99));
-#if defined(COHDEM_WITH_HOST)
   CLI::Option* moduli =
       cmd->add_flag("--moduli", o->moduli, "time the elastic moduli (stiffness matrix, CHOLMOD) instead");
   add_list_option(cmd, "--moduli-sizes", o->moduli_sizes,
@@ -189,7 +188,6 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
       ->capture_default_str()
       ->check(whole_in(16, 16384))
       ->needs(render);
-#endif
   // Child mode, for the measurements run_children starts.
   CLI::Option* child_n = cmd->add_option("--child-n", o->child_n)->group("")->check(size);
   cmd->add_option("--child-batch", o->child_batch)->group("")->check(whole_in(1, 1024));
@@ -207,10 +205,8 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
                 return kExitBadInput;
               }
             }
-#if defined(COHDEM_WITH_HOST)
             if (o->moduli) return with_kokkos(global, [&] { return moduli_bench(*o); });
             if (o->render) return render_bench(*o);
-#endif
             if (o->child) return with_kokkos(global, [&] { return run_child(*o); });
             return run_children(*o, self);
           }};

@@ -19,7 +19,6 @@ struct Subcommand {
   std::function<int()> run;
 };
 
-#if defined(COHDEM_WITH_HOST)
 // `self` also runs the campaign's worker processes (campaign_workers.hpp).
 Subcommand add_run_command(CLI::App& app, const GlobalOptions& global, const Ensemble& ensemble,
                            const std::string& self);
@@ -29,7 +28,6 @@ Subcommand add_render_command(CLI::App& app);
 Subcommand add_analyze_command(CLI::App& app);
 Subcommand add_plot_command(CLI::App& app);
 Subcommand add_moduli_command(CLI::App& app, const GlobalOptions& global);
-#endif
 // `self`: the path of this program, which runs each measurement in a child process.
 Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const std::string& self);
 

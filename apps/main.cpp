@@ -48,7 +48,6 @@ int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
   GlobalOptions global;
   add_global_options(app, global);
   const std::vector<Subcommand> subcommands = {
-#if defined(COHDEM_WITH_HOST)
     add_run_command(app, global, ensemble, this_program(argv[0])),
     add_info_command(app),
     add_export_command(app),
@@ -56,7 +55,6 @@ int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
     add_analyze_command(app),
     add_plot_command(app),
     add_moduli_command(app, global),
-#endif
     add_bench_command(app, global, argv[0]),
   };
 
