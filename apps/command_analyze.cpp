@@ -64,7 +64,9 @@ void print_run(const std::string& path, const RunAnalysis& a) {
   }
   const ConsolidationFit& c = a.fit;
   const std::string p = a.pressure_name.substr(0, 1);
-  if (c.points == 0) {
+  if (!a.no_fit_reason.empty()) {
+    fmt::print("consolidation fit: {}\n", a.no_fit_reason);
+  } else if (c.points == 0) {
     fmt::print("consolidation fit: too few compression states (it needs at least {})\n", kConsolidationMinimumPoints);
   } else {
     fmt::print(

@@ -31,6 +31,10 @@ same_as_reference() {  # same_as_reference DIR WHAT
 scene ref > ref.toml
 "$cohdem" --threads 1 run ref.toml --jobs 1 > ref.log 2>&1 || { cat ref.log; echo "FAIL: reference run"; exit 1; }
 grep -q 'processes: 1 thread(s), one sample at a time' ref.log || { cat ref.log; echo "FAIL: --jobs 1 layout"; exit 1; }
+# The consolidation formula is the model's for cohesive compressions (P*): not fitted here, and said so.
+"$cohdem" analyze --no-write ref/cohesionless_s1.h5 > analyze.log 2>&1 || { cat analyze.log; echo "FAIL: analyze"; exit 1; }
+grep -q 'consolidation fit: not made: .* cohesive compressions' analyze.log ||
+  { cat analyze.log; echo "FAIL: a cohesionless run was offered a consolidation fit"; exit 1; }
 
 scene batch3 > batch3.toml
 "$cohdem" --threads 2 run batch3.toml --batch 3 > batch3.log 2>&1 || { cat batch3.log; echo "FAIL: --batch 3 run"; exit 1; }

@@ -54,7 +54,15 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
     previous = std::move(r);
     has_previous = true;
   }
-  out.fit = fit_consolidation(pressures, phis, bootstrap);
+  // MODEL.md section 7 defines the consolidation curve in x = P* = a P / F0, for cohesive
+  // compressions only: a cohesionless run has no P*, and its pressure cycle no such regimes.
+  if (scene.material.f0 > 0) {
+    out.fit = fit_consolidation(pressures, phis, bootstrap);
+  } else {
+    out.no_fit_reason =
+        "not made: the model defines it in P* = a P / F0, for cohesive compressions (this run has F0 = 0)";
+    out.compression = {};
+  }
   if (write) write_run_analysis(path, out.states, out.fit.points > 0 ? &out.fit : nullptr, out.pressure_name);
   return out;
 }

@@ -16,6 +16,7 @@ struct RunAnalysis {
   std::vector<std::string> labels;                    // of those states
   CompressionCurve compression;                       // the states the fit is made from
   ConsolidationFit fit;                               // empty (points = 0) when too few states
+  std::string no_fit_reason;                          // why no fit was tried; empty when one was
   std::string pressure_name;
 };
 
