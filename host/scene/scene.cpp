@@ -396,7 +396,10 @@ void check_derived_scales(const Readers& r, const Scene& s) {
                                   std::isfinite(steps) ? fmt::format("{:.3g}", steps) : "over 1e+308", dt,
                                   n.dt_fraction, m.k_n, t0_text, kMaxStepsPerState, or_dt));
   }
-  const bool type2 = std::find(s.sample.types.begin(), s.sample.types.end(), SampleType::type2) != s.sample.types.end();
+  const auto prepares = [&](SampleType t) {
+    return std::find(s.sample.types.begin(), s.sample.types.end(), t) != s.sample.types.end();
+  };
+  const bool type2 = prepares(SampleType::type2);
   const double aggregation_steps = s.sample.aggregation_time * t0_long / dt;
   if (type2 && !(aggregation_steps <= kMaxStepsPerState))
     r.sample.require(
@@ -408,8 +411,7 @@ void check_derived_scales(const Readers& r, const Scene& s) {
   // A moving cohesionless gas: two disks that meet at the rms relative velocity overlap by
   // V0 sqrt(m / K_N) = gas_V0_over_VP a sqrt(P / K_N); a contact law for small overlaps asks that
   // this stay below 0.1 a.
-  const bool cohesionless =
-      std::find(s.sample.types.begin(), s.sample.types.end(), SampleType::cohesionless) != s.sample.types.end();
+  const bool cohesionless = prepares(SampleType::cohesionless);
   const double gas_overlap = s.sample.gas_v0 * std::sqrt(p.pressure / m.k_n);
   if (cohesionless && !(gas_overlap <= kMaxGasOverlap))
     r.sample.require(false, "gas_V0_over_VP", s.sample.gas_v0,
