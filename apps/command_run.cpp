@@ -21,9 +21,9 @@
 #include "exit_codes.hpp"
 #include "host/dynamics/interruption.hpp"
 #include "host/dynamics/lockstep.hpp"
-#include "host/dynamics/remaining_time.hpp"
 #include "host/io/run_file.hpp"
 #include "host/protocol/campaign.hpp"
+#include "host/protocol/remaining_estimate.hpp"
 #include "host/protocol/sample_file.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
@@ -125,19 +125,19 @@ void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
   fmt::print("  output: {}/\n", s.output.directory);
 }
 
-// Campaign ETA from the mean wall time of the dynamic states (not the fluid, which takes no
-// time) finished in this process.
-struct CampaignClock {
-  int total = 0, done = 0, finished_here = 0;
-  double seconds_here = 0;
-  double eta() const { return remaining_seconds(seconds_here, finished_here, total - done); }
-};
-
 std::string seconds(double s) {
   if (!std::isfinite(s)) return "?";
   if (s < 120) return fmt::format("{:.0f} s", s);
   if (s < 7200) return fmt::format("{:.1f} min", s / 60);
   return fmt::format("{:.1f} h", s / 3600);
+}
+
+// An estimate of the wall seconds a task takes in all (remaining_estimate.hpp), against the
+// `elapsed` seconds it has run, in words.
+std::string estimate_left(double total, double elapsed) {
+  if (!std::isfinite(total)) return "no estimate yet";
+  if (total < elapsed) return fmt::format("past its estimate of {}", seconds(total));
+  return fmt::format("about {} left (estimate)", seconds(total - elapsed));
 }
 
 // Whether any sample of the campaign has a run file: a campaign whose every sample was refused
@@ -155,28 +155,18 @@ bool any_run_file(const Scene& scene) {
 int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
              bool summary, int batch) {
   try {
-    CampaignClock clock;
     std::map<SampleType, std::vector<Stage>> plans;
     for (SampleType t : scene.sample.types) plans[t] = sample_plan(scene, t);
-    // Dynamic stages (all but the fluid) among the first `upto` of a sample's plan.
-    auto dynamic_stages = [&](SampleType t, size_t upto) {
-      const std::vector<Stage>& plan = plans.at(t);
-      return int(std::count_if(plan.begin(), plan.begin() + std::min(upto, plan.size()),
-                               [](const Stage& st) { return st.kind != Stage::Kind::fluid; }));
-    };
-    // The dynamic stages of each sample done, counted into the campaign's clock.
-    std::map<int, int> counted;
+    // The campaign's estimate over this process's samples, `slot[k]` the place of sample k in it.
+    std::vector<PlannedSample> planned;
+    std::map<int, int> slot;
     for (const int k : indices) {
       const std::string path = sample_file(scene, samples[k]);
       const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
-      counted[k] = dynamic_stages(samples[k].type, saved);
-      clock.total += dynamic_stages(samples[k].type, plans.at(samples[k].type).size());
+      slot[k] = int(planned.size());
+      planned.push_back({samples[k].type, plans.at(samples[k].type), saved});
     }
-    const auto count_done = [&] {
-      clock.done = 0;
-      for (const auto& [k, n] : counted) clock.done += n;
-    };
-    count_done();
+    RemainingEstimate estimate(std::move(planned), batch);
     bool any_failed = false;
     int stopped_by = 0;  // the signal that stopped a sample
     const auto run_one = [&](int k, Lockstep* lockstep) {
@@ -195,21 +185,20 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
         std::string what = p.clusters >= 0
                                ? fmt::format("{} clusters", p.clusters)
                                : fmt::format("{} = {:.4g}", scene.pressure_name(), scene.reduced_pressure(p.pressure));
-        const std::string campaign = worker ? "" : fmt::format(" | campaign: about {} left", seconds(clock.eta()));
+        estimate.running(slot.at(k), p.stage, p.elapsed);
+        const std::string campaign =
+            worker ? "" : fmt::format(" | campaign: {}", estimate_left(estimate.campaign_seconds(), 0));
         fmt::print(stderr,
                    "[run] sample {}/{} {} | state {}/{} {} | t = {:.4g} T0 | {} | Phi = {:.4f} | KE/grain = {:.3g} | "
-                   "unbalance = {:.3g} | state: {} elapsed, at most {} left{}\n",
+                   "unbalance = {:.3g} | state: {} elapsed, {}, at most {} (budget){}\n",
                    k + 1, samples.size(), name, p.stage + 1, p.stages, p.info->label, p.time, what, p.phi,
-                   p.kinetic_per_grain, p.max_force, seconds(p.elapsed), seconds(p.eta), campaign);
+                   p.kinetic_per_grain, p.max_force, seconds(p.elapsed),
+                   estimate_left(estimate.state_seconds(slot.at(k), p.stage), p.elapsed), seconds(p.budget_left),
+                   campaign);
       };
       cb.stage_done = [&](const Stage& st, const StateRecord& r) {
         ++stages_run;
-        if (st.kind != Stage::Kind::fluid) {
-          ++counted[k];
-          count_done();
-          ++clock.finished_here;
-          clock.seconds_here += r.wall_seconds;
-        }
+        estimate.finished(slot.at(k), r.stage, r.wall_seconds);
         const StateSummary& s = r.summary;
         fmt::print(
             "{} state {} {}: {} after {:.4g} T0 ({:.1f} s): Phi = {:.5f}, z = {:.4f} (z+ {:.3f}, z- {:.3f}, "
@@ -247,8 +236,7 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
         any_failed = true;
         fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       }
-      counted[k] = dynamic_stages(id.type, plans.at(id.type).size());  // a stopped sample has no more to do
-      count_done();
+      estimate.abandon(slot.at(k));  // done, or stopped: no more to do
       if (summary && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
     };
     for (size_t first = 0; first < indices.size() && stopped_by == 0; first += size_t(batch)) {

@@ -15,7 +15,12 @@ src=$2
 mode=$3
 source "$src/tests/script_setup.sh"
 
-scene() { short_program_scene "$1" 200 2 8; }  # scene OUTPUT_DIRECTORY
+# The twice longer time step and 100 times looser tolerances end each run in about 12 s instead of
+# 60; the resumes are compared bit for bit, whatever the tolerances.
+scene() {  # scene OUTPUT_DIRECTORY
+  short_program_scene "$1" 200 2 8
+  printf '[numerics]\ndt_fraction = 0.1\n[equilibrium]\nforce = 1e-3\nmoment = 1e-3\nstress = 1e-3\nkinetic = 5e-6\n'
+}
 fail() {
   for f in *.log; do echo "== $f"; cat "$f"; done
   echo "FAIL: $*"

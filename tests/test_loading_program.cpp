@@ -255,13 +255,21 @@ class ShortRuns : public ::testing::Test {
 
 // The cell of the former default (cell_mass = 1 in (F1 / a) T0^2): with the massless default the
 // type-2 case's relaxation at P* = 0 ran past this test's 30-minute limit (docs/ACCURACY.md, Open).
-constexpr const char* kCohesive =
-    "[material]\nmu_R = 0.005\ntangential_damping = 0.3\nrolling_damping = 0.3\n"
-    "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\ncell_mass = 1.0\n[sample]\nN = 200\nmc_sweeps = 20\n";
+// `numerics`: more keys of [numerics].
+std::string cohesive(const std::string& numerics = "") {
+  return "[material]\nmu_R = 0.005\ntangential_damping = 0.3\nrolling_damping = 0.3\n"
+         "[numerics]\ndt_fraction = 0.1\nlocal_damping = 0.3\ncell_mass = 1.0\n" +
+         numerics + "[sample]\nN = 200\nmc_sweeps = 20\n";
+}
 
+// At P* = 0 nothing opposes the cell's motion in this floppy aggregate (the stress stays within
+// 3e-7 F0 / a of 0), so an undamped cell coasts on at the strain rate of the first transient and
+// the relaxation lasts until the network goes taut: 640 T0 and 420 s. The cell's damping (1 / T0)
+// stops the coasting in 62 T0; it acts only while the cell moves, so every saved state still
+// meets the criteria at its pressure (docs/ACCURACY.md, "A slow P* = 0 relaxation: a cell that coasts").
 TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity) {
   const auto states = run(
-      std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
+      cohesive("cell_damping = 1.0\n") + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
       SampleType::type2);
   ASSERT_EQ(states.size(), 8u);  // fluid, aggregated, P*=0, 0.01, 0.0316, 0.1, 0.0316, 0.01
   EXPECT_EQ(cluster_count(200, states[1].state.contacts), 1);
@@ -276,7 +284,7 @@ TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity)
 }
 
 TEST_F(ShortRuns, Type1CompressesFromTheFluidAtRest) {
-  const auto states = run(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n",
+  const auto states = run(cohesive() + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n",
                           SampleType::type1);
   ASSERT_EQ(states.size(), 3u);
   EXPECT_GT(states[2].summary.phi, states[1].summary.phi);
@@ -335,7 +343,7 @@ TEST_F(ShortRuns, AStateOutOfBudgetIsMarkedAndStopsOrContinuesAsTheSceneSays) {
   for (const char* policy : {"stop", "continue"}) {
     std::filesystem::remove_all(dir_);
     Scene s =
-        scene_of(std::string(kCohesive) + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
+        scene_of(cohesive() + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
                  "max_time = 0.05\non_failure = \"" + policy + "\"\n[output]\nprogress_seconds = 1e9\n");
     s.sample.n = 100;
     s.output.directory = dir_.string();
@@ -361,7 +369,7 @@ TEST_F(ShortRuns, AStateOutOfBudgetIsMarkedAndStopsOrContinuesAsTheSceneSays) {
 }
 
 TEST_F(ShortRuns, CampaignAveragesEachStateOverTheSamples) {
-  Scene s = scene_of(std::string(kCohesive) +
+  Scene s = scene_of(cohesive() +
                      "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n"
                      "[output]\nprogress_seconds = 1e9\n");
   s.sample.n = 100;

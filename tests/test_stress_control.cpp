@@ -38,13 +38,15 @@ max_time = 2000
 )"));
 }
 
-// The shipped time step (the built-in default's twice): half the steps for the same physics.
+// The shipped scenes' numerics (twice the built-in default's time step, local damping) on 100
+// disks: the same four criteria in a third of the time of 200 undamped disks.
 TEST(StressControl, CohesiveDisksReachPStar0p1) {
   expect_equilibrated_at_pressure(scene_of(R"(
 [numerics]
 dt_fraction = 0.1
+local_damping = 0.3
 [sample]
-N = 200
+N = 100
 phi = 0.36
 seed = 4
 [program]

@@ -1,6 +1,7 @@
 #pragma once
-// The time-to-finish estimate of the progress lines: the pace so far, carried over the work left.
-// Progress lines only read it; nothing of a run depends on it.
+// The budget's bound of the progress lines: the pace so far, carried over the budget left (a state
+// ends at the latest there). Progress lines only read it; nothing of a run depends on it. The
+// estimate of the time left is host/protocol/remaining_estimate.hpp.
 #include <algorithm>
 #include <cmath>
 

@@ -24,7 +24,7 @@ struct RelaxResult {
 
 // Called every `progress_seconds` of wall time during a relaxation.
 struct Progress {
-  double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall, eta_wall;
+  double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall, budget_wall;  // budget_wall: seconds to the end of the budget at this pace
 };
 
 class Lockstep;

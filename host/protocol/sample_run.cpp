@@ -62,7 +62,7 @@ StateRecord aggregate(const Scene& scene, const Stage& stage, int index, SystemS
       p.clusters = clusters;
       p.elapsed = seconds_since(t0);
       // At most: the budget's simulated time left, at the pace so far.
-      p.eta = remaining_seconds(p.elapsed, sim.time() - t_start, budget - (sim.time() - t_start));
+      p.budget_left = remaining_seconds(p.elapsed, sim.time() - t_start, budget - (sim.time() - t_start));
       report(p);
     }
   }
@@ -96,7 +96,7 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
         p.kinetic_per_grain = pr.kinetic_per_grain;
         p.max_force = pr.max_force;
         p.elapsed = pr.elapsed_wall;
-        p.eta = pr.eta_wall;
+        p.budget_left = pr.budget_wall;
         report(p);
       },
       progress_seconds);

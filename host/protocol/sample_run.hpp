@@ -32,7 +32,9 @@ struct StageProgress {
   double pressure = 0;  // measured mean stress (relax), absolute
   double phi = 0, kinetic_per_grain = 0, max_force = 0;
   int clusters = -1;            // aggregation only
-  double elapsed = 0, eta = 0;  // wall seconds in the stage, and at most left (budget)
+  // Wall seconds in the stage, and to the end of its budget at the pace so far (at most left):
+  // a bound, not an estimate (remaining_estimate.hpp estimates).
+  double elapsed = 0, budget_left = 0;
 };
 
 struct SampleCallbacks {
