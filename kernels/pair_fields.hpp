@@ -19,7 +19,7 @@
 #define COHDEM_PAIR_FIELDS(FIELD)                                                        \
   FIELD(first_index, int, i, "-", kKey)                                                  \
   FIELD(second_index, int, j, "-", kKey)                                                 \
-  /* Bit set of ContactState (contact_law.hpp). */                                       \
+  /* Bit set of ContactState (contact_params.hpp). */                                    \
   FIELD(state, unsigned char, state, "-", kHistory)                                      \
   /* Static F_N = F_N^e + F_N^a, compression positive: the normal dashpot is motion, not \
      balance. An output of the last force evaluation. */                                 \

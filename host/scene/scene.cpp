@@ -569,18 +569,23 @@ Scene load_scene(const std::string& path) {
   return parse_scene(text, path);
 }
 
+namespace {
+
+// The parameters the scene derives (the DERIVED rows of kernels/contact_param_table.hpp), one
+// function each, named after the member.
+double derived_k_t(const Scene& s) { return tangential_stiffness(s.material); }
+double derived_k_r(const Scene& s) { return rolling_stiffness(s.material, s.grains); }
+double derived_zeta(const Scene& s) { return damping_ratio(s.material.e_n); }
+
+}  // namespace
+
 ContactParams Scene::contact_params() const {
   ContactParams p;
-  p.k_n = material.k_n;
-  p.k_t = tangential_stiffness(material);
-  p.k_r = rolling_stiffness(material, grains);
-  p.mu = material.mu;
-  p.mu_r = material.mu_r;
-  p.f0 = material.f0;
-  p.d0 = material.d0;
-  p.zeta = damping_ratio(material.e_n);
-  p.zeta_t = material.tangential_damping;
-  p.zeta_r = material.rolling_damping;
+#define COHDEM_PARAM_COPIED(member, default_value, scene_key, material_member) p.member = material.material_member;
+#define COHDEM_PARAM_DERIVED(member, default_value, scene_key) p.member = derived_##member(*this);
+  COHDEM_CONTACT_PARAMS(COHDEM_PARAM_COPIED, COHDEM_PARAM_DERIVED)
+#undef COHDEM_PARAM_COPIED
+#undef COHDEM_PARAM_DERIVED
   return p;
 }
 
