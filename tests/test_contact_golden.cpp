@@ -26,21 +26,6 @@ const std::vector<GoldenCase>& golden_cases() {
   return cases;
 }
 
-ContactParams params_of(const GoldenCase& c) {
-  ContactParams p;
-  p.k_n = c.param("k_n");
-  p.k_t = c.param("k_t");
-  p.k_r = c.param("k_r");
-  p.mu = c.param("mu");
-  p.mu_r = c.param("mu_r");
-  p.f0 = c.param("f0");
-  p.d0 = c.param("d0");
-  p.zeta = c.param("zeta");
-  p.zeta_t = 0.0;  // the optional dashpots are not part of the model's law
-  p.zeta_r = 0.0;
-  return p;
-}
-
 PeriodicCell cell_of(const GoldenCase& c) {
   PeriodicCell cell;
   for (int a = 0; a < 2; ++a) {
@@ -83,7 +68,7 @@ struct KernelResult {
 };
 
 KernelResult run_kernels(const GoldenCase& c, PairLoop loop) {
-  const ContactParams params = params_of(c);
+  const ContactParams params = c.contact_params();
   const PeriodicCell cell = cell_of(c);
   const int n = int(c.disks.size());
   ParticleSnapshot ps;

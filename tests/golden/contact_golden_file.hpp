@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "kernels/contact_params.hpp"
+
 namespace cohdem::test {
 
 struct GoldenDisk {
@@ -52,6 +54,13 @@ struct GoldenCase {
     const auto it = params.find(key);
     if (it == params.end()) throw std::runtime_error("golden case " + name + " lacks param " + key);
     return it->second;
+  }
+  // Each parameter by its name in the table (kernels/contact_param_table.hpp): the file gives
+  // every one, the optional dashpots as 0 (the model's law has none).
+  ContactParams contact_params() const {
+    ContactParams p;
+    for_each_contact_param([&](const ContactParamRow& row) { p.*row.value = param(row.name); });
+    return p;
   }
   double tolerance(const std::string& quantity) const {
     const auto it = tolerances.find(quantity);

@@ -66,7 +66,11 @@ def damping_ratio(restitution):
 
 
 def default_material(adhesive):
-    """The default material of MODEL.md with rolling resistance mu_R / a = 0.005."""
+    """The default material of MODEL.md with rolling resistance mu_R / a = 0.005.
+
+    One entry per parameter of the contact law (kernels/contact_param_table.hpp), each written
+    to the file: the reader takes every parameter from it.
+    """
     k_n = 1e5  # kappa = a K_N / F0 = 1e5
     return {
         "k_n": k_n,
@@ -77,6 +81,8 @@ def default_material(adhesive):
         "f0": 1.0 if adhesive else 0.0,
         "d0": 1e-3 * A_UNIT,
         "zeta": damping_ratio(0.015),        # e_N = 0.015
+        "zeta_t": 0.0,                       # the optional dashpots are off, as in the model's
+        "zeta_r": 0.0,                       # law: the evaluation below has none
     }
 
 
@@ -440,7 +446,8 @@ HEADER = """\
 # Lines: a keyword, then space-separated fields. '#' starts a comment line. Numbers are doubles
 # with 17 significant digits. Units: a (largest diameter) = 1, m (mass of a disk of diameter a) =
 # 1, F0 = 1 (where adhesive). Each case runs from `case NAME` to `end_case`:
-#   param NAME VALUE      ContactParams: k_n k_t k_r mu mu_r f0 d0 zeta (optional dashpots off)
+#   param NAME VALUE      a member of ContactParams, each one (kernels/contact_param_table.hpp);
+#                         the optional dashpots zeta_t, zeta_r are 0, as in the model's law
 #   dt VALUE              the step: increments are the half-step velocities times dt
 #   cell L1 L2 RATE1 RATE2        lengths and strain rates dL_a/dt / L_a
 #   tolerance QUANTITY REL SCALE  |computed - expected| <= REL * SCALE for that quantity
@@ -476,8 +483,8 @@ def write_case(lines, name, mat, cell, dt, disks, pairs):
     results, tags, net, stress, static_stress, scales = evaluate_case(mat, cell, dt, disks, pairs)
     lines.append("")
     lines.append("case %s" % name)
-    for key in ("k_n", "k_t", "k_r", "mu", "mu_r", "f0", "d0", "zeta"):
-        lines.append("param %s %s" % (key, num(mat[key])))
+    for key, value in mat.items():
+        lines.append("param %s %s" % (key, num(value)))
     lines.append("dt %s" % num(dt))
     lines.append("cell %s %s %s %s" % tuple(num(v) for v in (*cell["length"], *cell["rate"])))
     for quantity, scale in scales.items():
