@@ -28,9 +28,9 @@ cohdem_add_test(test_conservation SOURCES test_conservation.cpp LIBS cohdem_kern
 cohdem_add_test(test_spatial_order SOURCES test_spatial_order.cpp LIBS cohdem_kernels)
 cohdem_add_test(test_static_balance SOURCES test_static_balance.cpp LIBS cohdem_kernels)
 # The contact kernel against golden data of the law (tests/golden/make_contact_golden.py writes it).
+set(COHDEM_CONTACT_GOLDEN_FILE "${CMAKE_CURRENT_SOURCE_DIR}/golden/contact_law.txt")
 cohdem_add_test(test_contact_golden SOURCES test_contact_golden.cpp LIBS cohdem_kernels)
-target_compile_definitions(test_contact_golden PRIVATE
-                           COHDEM_CONTACT_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden/contact_law.txt")
+target_compile_definitions(test_contact_golden PRIVATE COHDEM_CONTACT_GOLDEN="${COHDEM_CONTACT_GOLDEN_FILE}")
 
 # Bitwise determinism across thread counts: the same run with 1 and 2 threads, digests compared.
 add_executable(determinism_probe determinism_probe.cpp)
@@ -130,6 +130,9 @@ foreach(name export_xdmf export_lammps lammps_forces)
                        TIMEOUT 300)
 endforeach()
 cohdem_add_test(test_scene SOURCES test_scene.cpp LIBS cohdem_scene)
+# The contact parameters' table drives every list of them (batch grouping, scene, golden data).
+cohdem_add_test(test_contact_param_table SOURCES test_contact_param_table.cpp LIBS cohdem_scene)
+target_compile_definitions(test_contact_param_table PRIVATE COHDEM_CONTACT_GOLDEN="${COHDEM_CONTACT_GOLDEN_FILE}")
 cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
 cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)
 add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
