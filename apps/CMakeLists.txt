@@ -1,5 +1,5 @@
 # The cohdem command-line program, one command_*.cpp per subcommand.
-set(app_sources main.cpp global_options.cpp core_count.cpp ensemble.cpp cli_checks.cpp command_bench.cpp
+set(app_sources main.cpp exit_status.cpp global_options.cpp core_count.cpp ensemble.cpp cli_checks.cpp command_bench.cpp
     bench/lammps_data.cpp bench/workloads.cpp)
 list(APPEND app_sources command_run.cpp campaign_workers.cpp output_lock.cpp stop_signals.cpp command_info.cpp command_export.cpp command_moduli.cpp command_render.cpp
      command_analyze.cpp command_plot.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)

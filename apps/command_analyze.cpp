@@ -4,7 +4,6 @@
 #include <fmt/core.h>
 
 #include <cmath>
-#include <exception>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -102,33 +101,28 @@ std::vector<double> fitted(const std::vector<RunAnalysis>& runs, double Consolid
 }
 
 int analyze_command(const AnalyzeOptionsCli& o) {
-  try {
-    std::vector<RunAnalysis> runs;
-    for (const std::string& file : o.files) {
-      runs.push_back(analyze_run(file, o.write, {o.mesh_per_a, o.supersampling, o.bins}, {o.bootstrap}));
-      print_run(file, runs.back());
-    }
-    const std::size_t fits = fitted(runs, &ConsolidationFit::lambda).size();
-    if (fits > 1) {
-      const auto [l, dl] = mean_and_deviation(fitted(runs, &ConsolidationFit::lambda));
-      const auto [m, dm] = mean_and_deviation(fitted(runs, &ConsolidationFit::phi_m));
-      const auto [al, dal] = mean_and_deviation(fitted(runs, &ConsolidationFit::alpha));
-      const auto [p0, dp0] = mean_and_deviation(fitted(runs, &ConsolidationFit::p0));
-      const std::string p = runs.front().pressure_name.substr(0, 1);
-      fmt::print("campaign of {} fitted runs:\n", fits);
-      print_joint_fit(runs, o.bootstrap);
-      fmt::print(
-          "  the runs' own fits: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, "
-          "{}0 = {:.4g} +- {:.2g} (mean +- sample-to-sample standard deviation)\n",
-          l, dl, m, dm, al, dal, p, p0, dp0);
-    } else if (runs.size() > 1) {
-      fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
-    }
-    return kExitSuccess;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
+  std::vector<RunAnalysis> runs;
+  for (const std::string& file : o.files) {
+    runs.push_back(analyze_run(file, o.write, {o.mesh_per_a, o.supersampling, o.bins}, {o.bootstrap}));
+    print_run(file, runs.back());
   }
+  const std::size_t fits = fitted(runs, &ConsolidationFit::lambda).size();
+  if (fits > 1) {
+    const auto [l, dl] = mean_and_deviation(fitted(runs, &ConsolidationFit::lambda));
+    const auto [m, dm] = mean_and_deviation(fitted(runs, &ConsolidationFit::phi_m));
+    const auto [al, dal] = mean_and_deviation(fitted(runs, &ConsolidationFit::alpha));
+    const auto [p0, dp0] = mean_and_deviation(fitted(runs, &ConsolidationFit::p0));
+    const std::string p = runs.front().pressure_name.substr(0, 1);
+    fmt::print("campaign of {} fitted runs:\n", fits);
+    print_joint_fit(runs, o.bootstrap);
+    fmt::print(
+        "  the runs' own fits: lambda = {:.5f} +- {:.5f}, Phi_M = {:.5f} +- {:.5f}, alpha = {:.4f} +- {:.4f}, "
+        "{}0 = {:.4g} +- {:.2g} (mean +- sample-to-sample standard deviation)\n",
+        l, dl, m, dm, al, dal, p, p0, dp0);
+  } else if (runs.size() > 1) {
+    fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
+  }
+  return kExitSuccess;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "kernels/dem_core.hpp"
 #include "kernels/spatial_order.hpp"
 
@@ -105,10 +107,7 @@ int run_children(const BenchOptions& o, const std::string& self) {
             if (std::string(buf).rfind("RESULT", 0) == 0) result = buf;
           }
           const int rc = pclose(pipe);
-          if (rc != 0 || result.empty()) {
-            fmt::print(stderr, "cohdem bench: measurement failed: {}\n", cmd);
-            return kExitFailure;
-          }
+          if (rc != 0 || result.empty()) throw std::runtime_error("measurement failed: " + cmd);
           std::istringstream in(result.substr(7));
           std::string st;
           int nn, bb, threads, steps, rebuilds, pairs;
@@ -200,10 +199,7 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
   return {cmd, [o, &global, self] {
             if (!o->child) {  // a child measures what its parent checked
               const std::string problem = missing_peer_state(*o);
-              if (!problem.empty()) {
-                fmt::print(stderr, "cohdem bench: {}\n", problem);
-                return kExitBadInput;
-              }
+              if (!problem.empty()) throw BadInput(problem);
             }
             if (o->moduli) return with_kokkos(global, [&] { return moduli_bench(*o); });
             if (o->render) return render_bench(*o);

@@ -3,14 +3,13 @@
 // changes; an existing output is replaced only with --force.
 #include <fmt/core.h>
 
-#include <exception>
 #include <filesystem>
 #include <memory>
-#include <stdexcept>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "host/io/lammps_data_file.hpp"
 #include "host/io/lammps_dump.hpp"
 #include "host/io/run_file.hpp"
@@ -36,43 +35,40 @@ std::string default_output(const std::string& run, const std::string& suffix) {
   return p.string() + suffix;
 }
 
+// Throws BadInput for what the run file rules out; the rest is mapped by exit_status.hpp (an
+// unreadable run file, an output that cannot be written).
 int export_command(const ExportOptions& o) {
-  try {
-    const int states = RunFile::state_count(o.file);
-    if (states == 0) throw std::runtime_error(fmt::format("{}: the run file holds no state", o.file));
-    int state = o.state;
-    if (o.lammps_data) {
-      if (state >= states)
-        throw std::out_of_range(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, state, states - 1));
-      if (state < 0) state = states - 1;
-    }
-    const std::string output = !o.output.empty() ? o.output
-                               : o.xdmf          ? default_output(o.file, ".xdmf")
-                               : o.lammps_dump   ? default_output(o.file, ".dump")
-                                                 : default_output(o.file, fmt::format("_{:05d}.data", state));
-    std::error_code ec;
-    if (std::filesystem::equivalent(output, o.file, ec))
-      throw std::runtime_error(fmt::format("{}: the output is the run file itself", output));
-    if (!o.force && std::filesystem::exists(output))
-      throw std::runtime_error(fmt::format("{}: exists (--force replaces it)", output));
-    if (o.xdmf) {
-      write_xdmf(o.file, output);
-      fmt::print("{}: {} state(s) of {} (open it with ParaView's XDMF Reader)\n", output, states, o.file);
-    } else if (o.lammps_dump) {
-      write_lammps_dump(o.file, output);
-      fmt::print("{}: {} frame(s), one per state of {}\n", output, states, o.file);
-    } else {
-      const StateRecord r = RunFile::read_state(o.file, state);
-      write_lammps_data(output, r.state,
-                        fmt::format("LAMMPS data file: cohdem state {} ({}) of {}, time {:.17g}, 2D, atom_style sphere",
-                                    state, r.label, o.file, r.state.time));
-      fmt::print("{}: state {} ({}) of {}, {} disks\n", output, state, r.label, o.file, r.state.particles.size());
-    }
-    return kExitSuccess;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: export: {}\n", e.what());
-    return kExitBadInput;
+  const int states = RunFile::state_count(o.file);
+  if (states == 0) throw BadInput(fmt::format("{}: the run file holds no state", o.file));
+  int state = o.state;
+  if (o.lammps_data) {
+    if (state >= states)
+      throw BadInput(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, state, states - 1));
+    if (state < 0) state = states - 1;
   }
+  const std::string output = !o.output.empty() ? o.output
+                             : o.xdmf          ? default_output(o.file, ".xdmf")
+                             : o.lammps_dump   ? default_output(o.file, ".dump")
+                                               : default_output(o.file, fmt::format("_{:05d}.data", state));
+  std::error_code ec;
+  if (std::filesystem::equivalent(output, o.file, ec))
+    throw BadInput(fmt::format("{}: the output is the run file itself", output));
+  if (!o.force && std::filesystem::exists(output))
+    throw BadInput(fmt::format("{}: exists (--force replaces it)", output));
+  if (o.xdmf) {
+    write_xdmf(o.file, output);
+    fmt::print("{}: {} state(s) of {} (open it with ParaView's XDMF Reader)\n", output, states, o.file);
+  } else if (o.lammps_dump) {
+    write_lammps_dump(o.file, output);
+    fmt::print("{}: {} frame(s), one per state of {}\n", output, states, o.file);
+  } else {
+    const StateRecord r = RunFile::read_state(o.file, state);
+    write_lammps_data(output, r.state,
+                      fmt::format("LAMMPS data file: cohdem state {} ({}) of {}, time {:.17g}, 2D, atom_style sphere",
+                                  state, r.label, o.file, r.state.time));
+    fmt::print("{}: state {} ({}) of {}, {} disks\n", output, state, r.label, o.file, r.state.particles.size());
+  }
+  return kExitSuccess;
 }
 
 }  // namespace
@@ -95,10 +91,8 @@ Subcommand add_export_command(CLI::App& app) {
       ->check(file_to_write());
   cmd->add_flag("--force", o->force, "replace an existing output");
   return {cmd, [o] {
-            if (!o->xdmf && !o->lammps_dump && !o->lammps_data) {
-              fmt::print(stderr, "cohdem: export: give one of --xdmf, --lammps-dump, --lammps-data\n");
-              return kExitBadInput;
-            }
+            if (!o->xdmf && !o->lammps_dump && !o->lammps_data)
+              throw BadInput("give one of --xdmf, --lammps-dump, --lammps-data");
             return export_command(*o);
           }};
 }

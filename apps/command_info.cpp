@@ -39,37 +39,32 @@ void print_state(const std::string& path, int k, int& damaged) {
       measure(r.measures.max_dashpot_force), measure(r.measures.max_dashpot_moment));
 }
 
-// Exit 2 when the file is no run file this build reads, or when any state or the time series is
-// damaged (each is reported on its line).
+// Exit 2 when any state or the time series is damaged (each is reported on its line); a file that
+// is no run file this build reads throws DamagedRunFile (exit_status.hpp).
 int info_command(const std::string& path) {
+  const int n = RunFile::state_count(path);
+  std::string rows;
+  bool series_damaged = false;
   try {
-    const int n = RunFile::state_count(path);
-    std::string rows;
-    bool series_damaged = false;
-    try {
-      rows = fmt::format("{} time-series rows", RunFile::read_timeseries(path).size());
-    } catch (const std::exception& e) {
-      series_damaged = true;
-      rows = fmt::format("time series DAMAGED: {}", e.what());
-    }
-    fmt::print("{}: {} states, {}\n", path, n, rows);
-    fmt::print(
-        "{:>5} {:<26} {:>12} {:>10} {:>6} {:>9} {:>11} {:>11} {:>11} {:>7} {:>6} {:>6} {:>6} {:>10} {:>6}  {:<16} "
-        "{:>8} {:>8}\n",
-        "state", "label", "time", "step", "N", "Phi", "P", "sigma_1", "sigma_2", "z", "z+", "z-", "z0", "stage_time",
-        "goal", "criteria F M S K", "dash_F", "dash_M");
-    int damaged = 0;
-    for (int k = 0; k < n; ++k) print_state(path, k, damaged);
-    if (damaged > 0 || series_damaged) {
-      fmt::print(stderr, "cohdem: {}: damaged: {} of {} states{}\n", path, damaged, n,
-                 series_damaged ? ", and the time series" : "");
-      return kExitBadInput;
-    }
-    return kExitSuccess;
-  } catch (const std::exception& e) {  // not a run file, or not one this version reads
-    fmt::print(stderr, "cohdem: {}\n", e.what());
+    rows = fmt::format("{} time-series rows", RunFile::read_timeseries(path).size());
+  } catch (const std::exception& e) {
+    series_damaged = true;
+    rows = fmt::format("time series DAMAGED: {}", e.what());
+  }
+  fmt::print("{}: {} states, {}\n", path, n, rows);
+  fmt::print(
+      "{:>5} {:<26} {:>12} {:>10} {:>6} {:>9} {:>11} {:>11} {:>11} {:>7} {:>6} {:>6} {:>6} {:>10} {:>6}  {:<16} "
+      "{:>8} {:>8}\n",
+      "state", "label", "time", "step", "N", "Phi", "P", "sigma_1", "sigma_2", "z", "z+", "z-", "z0", "stage_time",
+      "goal", "criteria F M S K", "dash_F", "dash_M");
+  int damaged = 0;
+  for (int k = 0; k < n; ++k) print_state(path, k, damaged);
+  if (damaged > 0 || series_damaged) {
+    fmt::print(stderr, "cohdem: {}: damaged: {} of {} states{}\n", path, damaged, n,
+               series_damaged ? ", and the time series" : "");
     return kExitBadInput;
   }
+  return kExitSuccess;
 }
 
 }  // namespace

@@ -2,12 +2,12 @@
 // it (each state's moduli group) and printed as a table.
 #include <fmt/core.h>
 
-#include <exception>
 #include <memory>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "host/elastic/state_moduli.hpp"
 #include "host/io/run_file.hpp"
 
@@ -47,45 +47,41 @@ void print_row(int k, const StateRecord& r, const ModuliResult& m) {
   }
 }
 
-// Exit status 0, kExitBadInput for a bad file or index, kExitUnstableState when a state is unstable.
+// Exit status 0, or kExitUnstableState when a state is unstable; throws BadInput for a state the
+// file does not hold, and the errors of the run file (exit_status.hpp).
 int moduli_command(const ModuliOptionsCli& o) {
-  try {
-    const Scene scene = parse_scene(RunFile::scene_text(o.file), o.file + " (stored scene)");
-    const int n = RunFile::state_count(o.file);
-    std::vector<int> states;
-    if (o.state >= 0) {
-      if (o.state >= n)
-        throw std::out_of_range(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, o.state, n - 1));
-      states.push_back(o.state);
-    } else {
-      for (int k = 0; k < n; ++k) states.push_back(k);
-    }
-    ModuliOptions options;
-    options.geometric = o.geometric;
-    options.pivot_tolerance = o.pivot_tolerance;
-    fmt::print("{}: moduli of {} state(s){}{}\n", o.file, states.size(), o.geometric ? ", with geometric terms" : "",
-               o.write ? "" : " (not written)");
-    print_header();
-    int unstable = 0;
-    std::vector<std::pair<int, ModuliResult>> computed;
-    for (int k : states) {
-      const StateRecord r = RunFile::read_state(o.file, k);
-      if (!r.criteria.all()) {
-        fmt::print("{:>5} {:<26} skipped: not an equilibrium state\n", k, r.label);
-        continue;
-      }
-      const ModuliResult m = state_moduli(scene, r.state, options);
-      unstable += !m.stable;
-      print_row(k, r, m);
-      std::fflush(stdout);
-      if (o.write) computed.emplace_back(k, m);
-    }
-    if (!computed.empty()) RunFile::write_moduli(o.file, computed);  // one rewrite for all
-    return unstable > 0 ? kExitUnstableState : kExitSuccess;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
+  const Scene scene = parse_scene(RunFile::scene_text(o.file), o.file + " (stored scene)");
+  const int n = RunFile::state_count(o.file);
+  std::vector<int> states;
+  if (o.state >= 0) {
+    if (o.state >= n)
+      throw BadInput(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, o.state, n - 1));
+    states.push_back(o.state);
+  } else {
+    for (int k = 0; k < n; ++k) states.push_back(k);
   }
+  ModuliOptions options;
+  options.geometric = o.geometric;
+  options.pivot_tolerance = o.pivot_tolerance;
+  fmt::print("{}: moduli of {} state(s){}{}\n", o.file, states.size(), o.geometric ? ", with geometric terms" : "",
+             o.write ? "" : " (not written)");
+  print_header();
+  int unstable = 0;
+  std::vector<std::pair<int, ModuliResult>> computed;
+  for (int k : states) {
+    const StateRecord r = RunFile::read_state(o.file, k);
+    if (!r.criteria.all()) {
+      fmt::print("{:>5} {:<26} skipped: not an equilibrium state\n", k, r.label);
+      continue;
+    }
+    const ModuliResult m = state_moduli(scene, r.state, options);
+    unstable += !m.stable;
+    print_row(k, r, m);
+    std::fflush(stdout);
+    if (o.write) computed.emplace_back(k, m);
+  }
+  if (!computed.empty()) RunFile::write_moduli(o.file, computed);  // one rewrite for all
+  return unstable > 0 ? kExitUnstableState : kExitSuccess;
 }
 
 }  // namespace

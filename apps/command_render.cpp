@@ -2,12 +2,12 @@
 // the next state, force increments of the elastic response), rendered offscreen.
 #include <fmt/core.h>
 
-#include <exception>
 #include <memory>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "host/pictures/state_picture.hpp"
 
 namespace cohdem::app {
@@ -24,47 +24,43 @@ struct RenderOptionsCli {
   int samples = 8;
 };
 
-// Exit status 0, or kExitBadInput with a message naming the problem.
+// Throws BadInput for a state the run file does not hold (or cannot draw as asked); the rest is
+// mapped by exit_status.hpp (an unreadable run file, a picture that cannot be written).
 int render_command(const RenderOptionsCli& o) {
-  try {
-    const Scene scene = parse_scene(RunFile::scene_text(o.file), o.file + " (stored scene)");
-    const int n = RunFile::state_count(o.file);
-    if (n == 0) throw std::out_of_range(o.file + ": the file holds no state");
-    std::vector<int> states;
-    if (o.all) {
-      for (int k = 0; k < n - (o.kind == "displacements" ? 1 : 0); ++k) states.push_back(k);
-    } else {
-      const int k = o.state >= 0 ? o.state : n - 1;
-      if (k >= n)
-        throw std::out_of_range(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, k, n - 1));
-      states.push_back(k);
-    }
-    PictureRequest request;
-    request.kind = o.kind == "displacements" ? PictureKind::displacements
-                   : o.kind == "increments"  ? PictureKind::increments
-                                             : PictureKind::network;
-    request.style.width_px = o.width;
-    request.style.max_width_px = o.max_width;
-    request.style.force_scale = o.force_scale;
-    request.style.fill_disks = o.fill;
-    request.style.distant_blue = o.distant_blue;
-    request.style.magnification = o.magnification;
-    request.samples = o.samples;
-    for (int k : states) {
-      if (request.kind == PictureKind::increments && !RunFile::has_moduli(o.file, k)) {
-        if (!o.all)
-          throw std::runtime_error(fmt::format("{}: state {} has no moduli (run `cohdem moduli` on it)", o.file, k));
-        continue;
-      }
-      const std::string png = o.all ? numbered_picture(o.output, k) : o.output;
-      const double seconds = write_state_picture(o.file, scene, k, request, png);
-      fmt::print("{}: state {} rendered in {:.3f} s\n", png, k, seconds);
-    }
-    return kExitSuccess;
-  } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
+  const Scene scene = parse_scene(RunFile::scene_text(o.file), o.file + " (stored scene)");
+  const int n = RunFile::state_count(o.file);
+  if (n == 0) throw BadInput(o.file + ": the file holds no state");
+  PictureRequest request;
+  request.kind = o.kind == "displacements" ? PictureKind::displacements
+                 : o.kind == "increments"  ? PictureKind::increments
+                                           : PictureKind::network;
+  std::vector<int> states;
+  if (o.all) {
+    for (int k = 0; k < n - (request.kind == PictureKind::displacements ? 1 : 0); ++k) states.push_back(k);
+  } else {
+    const int k = o.state >= 0 ? o.state : n - 1;
+    if (k >= n) throw BadInput(fmt::format("{}: --state {} out of range (valid: 0 to {})", o.file, k, n - 1));
+    if (request.kind == PictureKind::displacements && k == n - 1)
+      throw BadInput(fmt::format("{}: --state {} is the last one: no next state to show displacements to", o.file, k));
+    states.push_back(k);
   }
+  request.style.width_px = o.width;
+  request.style.max_width_px = o.max_width;
+  request.style.force_scale = o.force_scale;
+  request.style.fill_disks = o.fill;
+  request.style.distant_blue = o.distant_blue;
+  request.style.magnification = o.magnification;
+  request.samples = o.samples;
+  for (int k : states) {
+    if (request.kind == PictureKind::increments && !RunFile::has_moduli(o.file, k)) {
+      if (!o.all) throw BadInput(fmt::format("{}: state {} has no moduli (run `cohdem moduli` on it)", o.file, k));
+      continue;
+    }
+    const std::string png = o.all ? numbered_picture(o.output, k) : o.output;
+    const double seconds = write_state_picture(o.file, scene, k, request, png);
+    fmt::print("{}: state {} rendered in {:.3f} s\n", png, k, seconds);
+  }
+  return kExitSuccess;
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 #include "core_count.hpp"
 #include "ensemble.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "host/dynamics/interruption.hpp"
 #include "host/dynamics/lockstep.hpp"
 #include "host/dynamics/remaining_time.hpp"
@@ -27,7 +28,6 @@
 #include "host/protocol/sample_file.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
-#include "host/state/finite_watchdog.hpp"
 #include "kernels/batched_launch.hpp"
 #include "output_lock.hpp"
 #include "state_observers.hpp"
@@ -264,18 +264,11 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
     }
     if (stopped_by != 0) return stopped_by == SIGTERM ? kExitTerminated : kExitInterrupted;
     return any_failed ? kExitNotEquilibrated : kExitSuccess;
-  } catch (const NumericalFailure& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitNumericalFailure;
-  } catch (const SceneError& e) {  // an input the preparation cannot use (the message names the key)
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const DamagedRunFile& e) {  // a run file to resume that cannot be read (the message names it)
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitFailure;
+    // A status, not an exception, leaves this process's share: the campaign summary and the
+    // ensemble's agreement on one status come after (exit_status.hpp maps it: a NaN 4, a scene
+    // the preparation cannot use or a run file to resume that cannot be read 2, a full disk 1).
+    return report_error(e);
   }
 }
 
@@ -329,29 +322,19 @@ Layout choose_layout(const RunOptions& o, const GlobalOptions& global, const Ens
 int run_command(const RunOptions& options, const GlobalOptions& global, const Ensemble& ensemble,
                 const std::string& self) {
   catch_stop_signals();
-  Scene scene;
-  try {
-    scene = load_scene(options.scene_path);
-    // A sample file is read now: a bad one is refused before anything runs (with --check too),
-    // and its disk count is the scene's N from here on.
-    if (!scene.sample.from.empty()) scene.sample.n = sample_from_file(scene).particles.size();
-  } catch (const SceneError& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
-  }
+  Scene scene = load_scene(options.scene_path);  // a SceneError is reported by main (exit_status.hpp)
+  // A sample file is read now: a bad one is refused before anything runs (with --check too), and
+  // its disk count is the scene's N from here on.
+  if (!scene.sample.from.empty()) scene.sample.n = sample_from_file(scene).particles.size();
   if (!options.output.empty()) scene.output.directory = options.output;
-  if (const std::string problem = output_folder_problem(scene.output.directory); !problem.empty()) {
-    fmt::print(stderr, "cohdem: {} = '{}': {}\n", options.output.empty() ? "scene output.directory" : "--output",
-               scene.output.directory, problem);
-    return kExitBadInput;
-  }
+  if (const std::string problem = output_folder_problem(scene.output.directory); !problem.empty())
+    throw BadInput(fmt::format("{} = '{}': {}", options.output.empty() ? "scene output.directory" : "--output",
+                               scene.output.directory, problem));
   const std::vector<SampleId> samples = campaign_samples(scene);
   if (options.sample_index >= 0) {  // a worker of a campaign (campaign_workers.hpp)
-    if (options.sample_index >= int(samples.size())) {
-      fmt::print(stderr, "cohdem: --sample-index {}: the scene's campaign has {} sample(s) (0 to {})\n",
-                 options.sample_index, samples.size(), samples.size() - 1);
-      return kExitBadInput;
-    }
+    if (options.sample_index >= int(samples.size()))
+      throw BadInput(fmt::format("--sample-index {}: the scene's campaign has {} sample(s) (0 to {})",
+                                 options.sample_index, samples.size(), samples.size() - 1));
     // Whole lines, so that the workers' lines do not cut into each other's.
     std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
     return with_kokkos(global, [&] { return run_here(scene, samples, {options.sample_index}, true, false, 1); });
@@ -359,13 +342,11 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
   // This rank's share: the samples k, k + K, ... (ensemble.hpp).
   std::vector<int> mine;
   for (int k = ensemble.rank; k < int(samples.size()); k += ensemble.size) mine.push_back(k);
-  if (options.batch > 1 && options.jobs > 1) {
-    fmt::print(stderr,
-               "cohdem: --jobs {} and --batch {}: choose one: samples in worker processes (--jobs), or stepped "
-               "together in this process (--batch)\n",
-               options.jobs, options.batch);
-    return kExitBadInput;
-  }
+  if (options.batch > 1 && options.jobs > 1)
+    throw BadInput(fmt::format(
+        "--jobs {} and --batch {}: choose one: samples in worker processes (--jobs), or stepped together in this "
+        "process (--batch)",
+        options.jobs, options.batch));
   const Layout layout = choose_layout(options, global, ensemble, std::max<int>(1, mine.size()), scene.sample.n);
   const bool lead = ensemble.rank == 0;
   if (lead) {
@@ -423,8 +404,7 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
         if (lead && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
       });
     } catch (const std::exception& e) {
-      fmt::print(stderr, "cohdem: {}\n", e.what());
-      status = worse_exit(status, kExitFailure);
+      status = worse_exit(status, report_error(e));
     }
   }
   ensemble_barrier(ensemble);  // every rank's samples are done: the summary covers them all
@@ -433,12 +413,8 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
     try {
       const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
       fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
-    } catch (const DamagedRunFile& e) {  // reported by its sample already
-      fmt::print(stderr, "cohdem: campaign summary not written: {}\n", e.what());
-      status = worse_exit(status, kExitBadInput);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "cohdem: {}\n", e.what());
-      status = worse_exit(status, kExitFailure);
+    } catch (const std::exception& e) {  // a damaged run file was reported by its sample already
+      status = worse_exit(status, report_error(e, "campaign summary not written: "));
     }
   }
   return ensemble_worst_exit(ensemble, status);

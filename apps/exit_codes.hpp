@@ -1,12 +1,13 @@
 #pragma once
 // The exit statuses of the cohdem program, a name for each meaning (README.md, "The program").
-// Scripts such as scripts/extremes.sh tell the outcomes of a run apart by them.
+// Scripts such as scripts/extremes.sh tell the outcomes of a run apart by them. Which error
+// gives which status is decided in one place, exit_status.cpp.
 
 namespace cohdem::app {
 
 constexpr int kExitSuccess = 0;
-// `cohdem run` stopped by an error the input does not explain (a run file that cannot be
-// written); a `cohdem bench` measurement that failed.
+// An error the input does not explain: a file that cannot be written (a full disk), under any
+// subcommand; a `cohdem bench` measurement that failed.
 constexpr int kExitFailure = 1;
 // A bad command line, scene or file; the message names the option, the key or the file.
 constexpr int kExitBadInput = 2;

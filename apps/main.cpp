@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "global_options.hpp"
 
 namespace {
@@ -19,15 +20,13 @@ std::string failure_message(const CLI::App* app, const CLI::Error& e) {
   return fmt::format("cohdem: {}\nRun with {} for more information.\n", e.what(), app->get_help_ptr()->get_name());
 }
 
-// The subcommand's exit status. The subcommands report what they can name themselves; what
-// escapes them is an input they could not use (a data file that does not read), said here
-// rather than by an abort.
+// The subcommand's exit status: what it returns, or what it threw, mapped and reported once
+// under its name (exit_status.hpp) rather than by an abort.
 int run_reporting(const cohdem::app::Subcommand& s) {
   try {
     return s.run();
   } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}: {}\n", s.cli->get_name(), e.what());
-    return cohdem::app::kExitBadInput;
+    return cohdem::app::report_error(e, s.cli->get_name() + ": ");
   }
 }
 

@@ -8,8 +8,9 @@
 
 namespace cohdem::render {
 
-// Writes `path` + ".tmp" then renames it: an existing picture is replaced only by a complete one.
-// Throws std::runtime_error naming the path on failure.
+// Writes `path` + ".tmp" then renames it: an existing picture is replaced only by a complete one,
+// and a failed write leaves neither a partial picture nor the temporary file.
+// Throws std::runtime_error naming the path and the reason (the system's, for a full disk).
 void write_png(const std::string& path, const Image& image,
                const std::vector<std::pair<std::string, std::string>>& metadata);
 

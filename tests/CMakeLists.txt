@@ -102,8 +102,8 @@ foreach(mode lock signals)
            ${PROJECT_SOURCE_DIR} ${mode})
   set_tests_properties(stop_and_lock_${mode} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" PROCESSORS 2 TIMEOUT 400)
 endforeach()
-# A full disk: a clear error (exit 1), the states saved before intact, and a resume once there is
-# room (skipped, exit 77, where a tmpfs cannot be mounted).
+# A full disk: a clear error (exit 1) under run, export and render, the files written before
+# intact, and a resume once there is room (skipped, exit 77, where a tmpfs cannot be mounted).
 add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(full_disk PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" SKIP_RETURN_CODE 77 TIMEOUT 300)
 # The h5py example of docs/FILE_FORMAT.md runs as written on a fresh run file.

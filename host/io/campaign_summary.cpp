@@ -53,6 +53,13 @@ void write_h5(const std::string& path, const std::vector<CampaignRow>& rows) {
   io.check(file.close(), "closing");
 }
 
+// PATH.tmp renamed over PATH.
+void move_into_place(const std::string& path) {
+  std::error_code ec;
+  fs::rename(path + ".tmp", path, ec);
+  if (ec) unwritable(path, "cannot be replaced: " + ec.message());
+}
+
 }  // namespace
 
 std::string write_campaign_summary(const Scene& scene, const std::vector<CampaignRow>& rows) {
@@ -65,11 +72,11 @@ std::string write_campaign_summary(const Scene& scene, const std::vector<Campaig
     for (const CampaignRow& r : rows)
       out << fmt::format("{},{},{},{:.6g},{},{},{:.8f},{:.8f},{:.6f},{:.6f}\n", r.type, r.state, r.branch, r.pressure,
                          r.samples, r.equilibrated, r.phi_mean, r.phi_std, r.z_mean, r.z_std);
-    if (!out) throw std::runtime_error(csv + ": cannot be written");
+    if (!out) unwritable(csv, "cannot be written");
   }
-  fs::rename(csv + ".tmp", csv);
+  move_into_place(csv);
   write_h5(h5 + ".tmp", rows);
-  fs::rename(h5 + ".tmp", h5);
+  move_into_place(h5);
   return csv;
 }
 

@@ -18,7 +18,8 @@ struct CampaignRow {
 };
 
 // Writes OUTPUT_DIRECTORY/campaign.csv and campaign.h5 (each written aside, then renamed into
-// place). Returns the CSV path.
+// place). Returns the CSV path; throws OutputError (file_errors.hpp) naming the file that could
+// not be written.
 std::string write_campaign_summary(const Scene& scene, const std::vector<CampaignRow>& rows);
 
 }  // namespace cohdem

@@ -24,7 +24,7 @@ struct Line {
   std::string comment;
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(fmt::format("{}:{}: {}", path, number, what));
+    throw InputFileError(fmt::format("{}:{}: {}", path, number, what));
   }
   // Field k (0-based) named `name`, as a finite number.
   double number_at(std::size_t k, const char* name) const {
@@ -100,7 +100,7 @@ void read_header(const Line& l, long long& atoms, bool box[2], LammpsData& d) {
 
 LammpsData read_lammps_data(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(fmt::format("cannot read LAMMPS data file '{}'", path));
+  if (!in) throw InputFileError(fmt::format("cannot read LAMMPS data file '{}'", path));
   LammpsData d;
   long long atoms = -1;
   bool box[2] = {false, false};
@@ -188,10 +188,10 @@ LammpsData read_lammps_data(const std::string& path) {
       d.has_velocities = true;
     }
   }
-  if (in.bad()) throw std::runtime_error(fmt::format("cannot read LAMMPS data file '{}'", path));
-  if (section.empty()) throw std::runtime_error(fmt::format("{}:{}: no Atoms section", path, number));
+  if (in.bad()) throw InputFileError(fmt::format("cannot read LAMMPS data file '{}'", path));
+  if (section.empty()) throw InputFileError(fmt::format("{}:{}: no Atoms section", path, number));
   if (static_cast<long long>(d.id.size()) != atoms)
-    throw std::runtime_error(
+    throw InputFileError(
         fmt::format("{}:{}: the header gives {} atoms, the Atoms section holds {}", path, number, atoms, d.id.size()));
   const int n = int(d.id.size());
   std::vector<double> diameter = std::move(p.diameter), vx = std::move(p.vx), vy = std::move(p.vy),
@@ -220,17 +220,16 @@ double lammps_sphere_density(double mass, double diameter) {
 void write_lammps_data(const std::string& path, const SystemState& state, const std::string& title) {
   const ParticleSnapshot& p = state.particles;
   const double l1 = state.cell.length[0], l2 = state.cell.length[1];
-  TextOutput out(path);
-  std::FILE* f = out.file();
-  fmt::print(f, "{}\n\n{} atoms\n1 atom types\n\n", title, p.size());
-  fmt::print(f, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", l1, l2);
-  for (int k = 0; k < p.size(); ++k)
-    fmt::print(f, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} 0\n", k + 1, p.diameter[k],
-               lammps_sphere_density(p.mass[k], p.diameter[k]), l1 * p.sx[k], l2 * p.sy[k]);
-  fmt::print(f, "\nVelocities\n\n");
-  for (int k = 0; k < p.size(); ++k)
-    fmt::print(f, "{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", k + 1, p.vx[k], p.vy[k], p.omega[k]);
-  out.commit();
+  TextOutput(path).write([&](std::FILE* f) {
+    fmt::print(f, "{}\n\n{} atoms\n1 atom types\n\n", title, p.size());
+    fmt::print(f, "0 {:.17g} xlo xhi\n0 {:.17g} ylo yhi\n-0.5 0.5 zlo zhi\n\nAtoms # sphere\n\n", l1, l2);
+    for (int k = 0; k < p.size(); ++k)
+      fmt::print(f, "{} 1 {:.17g} {:.17g} {:.17g} {:.17g} 0\n", k + 1, p.diameter[k],
+                 lammps_sphere_density(p.mass[k], p.diameter[k]), l1 * p.sx[k], l2 * p.sy[k]);
+    fmt::print(f, "\nVelocities\n\n");
+    for (int k = 0; k < p.size(); ++k)
+      fmt::print(f, "{} {:.17g} {:.17g} 0 0 0 {:.17g}\n", k + 1, p.vx[k], p.vy[k], p.omega[k]);
+  });
 }
 
 }  // namespace cohdem

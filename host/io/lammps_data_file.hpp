@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "host/io/file_errors.hpp"
 #include "host/state/system_state.hpp"
 
 namespace cohdem {
@@ -25,7 +26,7 @@ struct LammpsData {
   bool has_velocities = false;
 };
 
-// Throws std::runtime_error "PATH:LINE: ..." naming the line and the field for a malformed file:
+// Throws InputFileError (file_errors.hpp) "PATH:LINE: ..." naming the line and the field for a malformed file:
 // a missing or empty box, a tilted (triclinic) box, another atom style, a section other than
 // Atoms, Velocities or Masses, a row with missing or non-numeric fields, a non-finite value, a
 // diameter or density that is not positive, a position outside the box, a repeated or unknown
@@ -40,7 +41,7 @@ double lammps_sphere_density(double mass, double diameter);
 // [-0.5, 0.5], positions L * s, the density column of lammps_sphere_density, and a Velocities
 // section with vx, vy (relative to the affine flow, as stored) and omega as the z component.
 // `title` is the file's first line. Writes to PATH.tmp and renames it into place; throws
-// std::runtime_error naming the path when it cannot.
+// OutputError naming the path when it cannot.
 void write_lammps_data(const std::string& path, const SystemState& state, const std::string& title);
 
 }  // namespace cohdem

@@ -7,7 +7,8 @@
 namespace cohdem {
 
 // Writes every state of the run file at `run_path` as one frame of the dump at `dump_path`.
-// Throws std::runtime_error naming the path when a file cannot be read or written.
+// Throws DamagedRunFile when the run file cannot be read and OutputError (file_errors.hpp) when
+// the dump cannot be written, naming the path.
 void write_lammps_dump(const std::string& run_path, const std::string& dump_path);
 
 }  // namespace cohdem

@@ -161,9 +161,9 @@ void write_state_file(const std::string& run_path, int index, const StateRecord&
   std::error_code ec, ignored;
   const bool made = fs::create_directory(folder, ec);
   if (!fs::is_directory(folder, ignored))
-    fail(folder, ec && ec != std::errc::file_exists
-                     ? "cannot be created: " + ec.message()
-                     : std::string("is not a folder (the run file keeps its states in it)"));
+    unwritable(folder, ec && ec != std::errc::file_exists
+                           ? "cannot be created: " + ec.message()
+                           : std::string("is not a folder (the run file keeps its states in it)"));
   if (made) fsync_path(directory_of(folder), true);
   write_aside_and_rename(state_file(run_path, index), [&](const std::string& tmp) {
     const Io io{tmp};
@@ -190,7 +190,7 @@ void link_state(const Io& io, hid_t file, const std::string& run_path, int index
 void RunFile::create(const std::string& path, const std::string& scene_text) {
   init_hdf5();
   std::error_code ec;
-  if (fs::exists(fs::symlink_status(path, ec))) fail(path, "already exists (a run file is never overwritten)");
+  if (fs::exists(fs::symlink_status(path, ec))) unwritable(path, "already exists (a run file is never overwritten)");
   // Built aside and linked into place, so a crash never leaves a half-written file at `path`.
   const std::string tmp = path + ".tmp";
   try {
@@ -198,7 +198,7 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
     fsync_path(tmp, false);
   } catch (const std::runtime_error& e) {
     fs::remove(tmp, ec);
-    fail(path, std::string("cannot be written: ") + e.what());
+    unwritable(path, std::string("cannot be written: ") + e.what());
   }
   // link() fails if `path` appeared meanwhile, where rename() would replace it. Filesystems
   // without hard links get the check-then-rename fallback.
@@ -207,13 +207,13 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
     const bool no_links = err == EPERM || err == ENOTSUP || err == EOPNOTSUPP || err == ENOSYS;
     if (!no_links || fs::exists(fs::symlink_status(path, ec))) {
       fs::remove(tmp, ec);
-      if (err == EEXIST || no_links) fail(path, "already exists (a run file is never overwritten)");
-      fail(path, std::string("cannot be written: ") + std::strerror(err));
+      if (err == EEXIST || no_links) unwritable(path, "already exists (a run file is never overwritten)");
+      unwritable(path, std::string("cannot be written: ") + std::strerror(err));
     }
     fs::rename(tmp, path, ec);
     if (ec) {
       fs::remove(tmp, ec);
-      fail(path, "cannot be written: " + ec.message());
+      unwritable(path, "cannot be written: " + ec.message());
     }
   }
   fs::remove(tmp, ec);  // the link's other name; gone already after the rename
@@ -232,9 +232,10 @@ void RunFile::append(const std::string& path, const StateRecord& record, const s
     Handle file = open_run(io, H5F_ACC_RDONLY);
     const int version = format_of(io, file);
     if (version != format_version)
-      fail(path, "format_version " + std::to_string(version) +
-                     " is read, never extended (this build appends to format " + std::to_string(format_version) +
-                     "; run the scene again into a new directory)");
+      // A file this build reads but never extends: neither damaged nor a failed write.
+      throw std::runtime_error(path + ": format_version " + std::to_string(version) +
+                               " is read, never extended (this build appends to format " +
+                               std::to_string(format_version) + "; run the scene again into a new directory)");
     index = count_states(io, file);
   }
   // The state's file first, then the link that makes it part of the run: a crash between the two
@@ -248,7 +249,7 @@ void RunFile::append(const std::string& path, const StateRecord& record, const s
       copy.check(file.close(), "closing");
     });
   } catch (const std::exception& e) {
-    fail(path, std::string("append failed, file unchanged: ") + e.what());
+    unwritable(path, std::string("append failed, file unchanged: ") + e.what());
   }
 }
 

@@ -12,21 +12,22 @@
 #include <utility>
 #include <vector>
 
+#include "host/io/file_errors.hpp"
 #include "host/state/moduli_result.hpp"
 #include "host/state/state_record.hpp"
 
 namespace cohdem {
 
 // A file that cannot be read as a run file: missing, not a cohdem run file, of a format this build
-// does not read, truncated, corrupt, or holding a damaged state. The message names the path and
-// the problem (the dataset and element, for a damaged value).
-class DamagedRunFile : public std::runtime_error {
+// does not read (or, to store into it, does not write), truncated, corrupt, or holding a damaged
+// state. The message names the path and the problem (the dataset and element, for a damaged value).
+class DamagedRunFile : public InputFileError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputFileError::InputFileError;
 };
 
-// Every function throws DamagedRunFile when the file cannot be read, and std::runtime_error naming
-// the path and the problem when it cannot be written.
+// Every function throws DamagedRunFile when the file cannot be read, and OutputError
+// (file_errors.hpp) naming the path and the problem when it cannot be written.
 class RunFile {
  public:
   // Format 4: each state, with the time-series rows of its stage, in a state file of its own.
@@ -53,7 +54,7 @@ class RunFile {
 
   static int state_count(const std::string& path);
   // Throws std::out_of_range, with the valid range in the message, on a bad index, and
-  // std::runtime_error naming the first problem of a damaged state (state_checks.hpp).
+  // DamagedRunFile naming the first problem of a damaged state (state_checks.hpp).
   static StateRecord read_state(const std::string& path, int index);
   // Every state's record without its particle and contact arrays (labels, flags, summaries,
   // cell, stress): cheap, for tables.
@@ -66,7 +67,7 @@ class RunFile {
   // std::out_of_range on a bad index, nothing written.
   static void write_moduli(const std::string& path, const std::vector<std::pair<int, ModuliResult>>& moduli);
   static bool has_moduli(const std::string& path, int index);
-  // Throws std::runtime_error when the state has none.
+  // Throws InputFileError when the state has none.
   static ModuliResult read_moduli(const std::string& path, int index);
 };
 

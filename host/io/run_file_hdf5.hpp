@@ -1,7 +1,8 @@
 #pragma once
 // HDF5 C API helpers of the files io/ writes (run file, campaign summary) and of the analysis
 // records analysis/ stores in the run file: an RAII handle, error context,
-// typed attributes and 1D datasets. Every failure becomes a std::runtime_error naming the file.
+// typed attributes and 1D datasets. Every failure becomes an exception naming the file: a
+// DamagedRunFile where a file is read, an OutputError where one is written (file_errors.hpp).
 #include <hdf5.h>
 
 #include <functional>
@@ -10,13 +11,16 @@
 #include <utility>
 #include <vector>
 
+#include "host/io/file_errors.hpp"
 #include "host/io/run_file.hpp"
 #include "host/state/moduli_result.hpp"
 
 namespace cohdem::run_file_detail {
 
-[[noreturn]] inline void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error(path + ": " + what);
+// A file that cannot be written (a full disk, a folder without permission): a failure of the
+// system, not of the input.
+[[noreturn]] inline void unwritable(const std::string& path, const std::string& what) {
+  throw OutputError(path + ": " + what);
 }
 
 // A file that cannot be read as a run file (missing, foreign, damaged): bad input, not a failure
@@ -70,16 +74,22 @@ class Handle {
   Closer closer_;
 };
 
-// Error context: every failure names the file and what was being done.
+// Error context: every failure names the file and what was being done. `check` guards a step
+// that writes (or sets up a write), `check_read` one that reads what the file should hold.
 struct Io {
   std::string path;
 
   Handle check(hid_t id, Handle::Closer closer, const std::string& what) const {
-    if (id < 0) fail(path, what + hdf5_detail());
+    if (id < 0) unwritable(path, what + hdf5_detail());
     return Handle(id, closer);
   }
   void check(herr_t rc, const std::string& what) const {
-    if (rc < 0) fail(path, what + hdf5_detail());
+    if (rc < 0) unwritable(path, what + hdf5_detail());
+  }
+  // An object the file lists but HDF5 cannot open is damaged, as a missing one is.
+  Handle check_read(hid_t id, Handle::Closer closer, const std::string& what) const {
+    if (id < 0) corrupt(what);
+    return Handle(id, closer);
   }
   [[noreturn]] void corrupt(const std::string& what) const {
     unreadable(path, "truncated or corrupt HDF5 file: " + what + hdf5_detail());
@@ -123,7 +133,7 @@ inline Handle string_type(const Io& io) {
 
 inline Handle open_group(const Io& io, hid_t parent, const std::string& name) {
   if (H5Lexists(parent, name.c_str(), H5P_DEFAULT) <= 0) io.corrupt("missing group '" + name + "'");
-  return io.check(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
+  return io.check_read(H5Gopen2(parent, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
 }
 
 inline Handle create_group(const Io& io, hid_t parent, const std::string& name) {
@@ -151,8 +161,8 @@ inline void write_attr(const Io& io, hid_t obj, const char* name, const std::str
 
 inline Handle open_attr(const Io& io, hid_t obj, const char* name, hssize_t count) {
   if (H5Aexists(obj, name) <= 0) io.corrupt(std::string("missing attribute '") + name + "'");
-  Handle a = io.check(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("opening attribute ") + name);
-  Handle s = io.check(H5Aget_space(a), H5Sclose, std::string("reading attribute ") + name);
+  Handle a = io.check_read(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose, std::string("opening attribute ") + name);
+  Handle s = io.check_read(H5Aget_space(a), H5Sclose, std::string("reading attribute ") + name);
   if (H5Sget_simple_extent_npoints(s) != count) io.corrupt(std::string("attribute '") + name + "' has the wrong size");
   return a;
 }
@@ -172,7 +182,7 @@ T read_attr(const Io& io, hid_t obj, const char* name) {
 
 inline std::string read_string_attr(const Io& io, hid_t obj, const char* name) {
   Handle a = open_attr(io, obj, name, 1);
-  Handle ft = io.check(H5Aget_type(a), H5Tclose, std::string("reading attribute ") + name);
+  Handle ft = io.check_read(H5Aget_type(a), H5Tclose, std::string("reading attribute ") + name);
   if (H5Tget_class(ft) != H5T_STRING) io.corrupt(std::string("attribute '") + name + "' is not a string");
   if (H5Tis_variable_str(ft) > 0) {
     Handle t = string_type(io);
@@ -184,7 +194,7 @@ inline std::string read_string_attr(const Io& io, hid_t obj, const char* name) {
   }
   // Fixed-length strings too, in case another tool rewrote the file.
   std::string value(H5Tget_size(ft), '\0');
-  Handle t = io.check(H5Tcopy(ft), H5Tclose, "copying a string type");
+  Handle t = io.check_read(H5Tcopy(ft), H5Tclose, "copying a string type");
   if (H5Aread(a, t, value.data()) < 0) io.corrupt(std::string("reading attribute ") + name);
   return value.substr(0, value.find('\0'));
 }
@@ -203,7 +213,7 @@ void write_array(const Io& io, hid_t group, const char* name, const std::vector<
 }
 
 inline hsize_t length_of(const Io& io, hid_t dataset, const std::string& name) {
-  Handle s = io.check(H5Dget_space(dataset), H5Sclose, "reading dataset " + name);
+  Handle s = io.check_read(H5Dget_space(dataset), H5Sclose, "reading dataset " + name);
   hsize_t n = 0;
   if (H5Sget_simple_extent_ndims(s) != 1 || H5Sget_simple_extent_dims(s, &n, nullptr) < 0)
     io.corrupt("dataset '" + name + "' is not one-dimensional");
@@ -213,11 +223,11 @@ inline hsize_t length_of(const Io& io, hid_t dataset, const std::string& name) {
 template <class T>
 std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
   if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) io.corrupt("missing dataset '" + name + "'");
-  Handle d = io.check(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
+  Handle d = io.check_read(H5Dopen2(group, name.c_str(), H5P_DEFAULT), H5Dclose, "opening dataset " + name);
   const hsize_t n = length_of(io, d, name);
   // A damaged dataspace can claim any length: the data must be in the file before it is read
   // (HDF5 would return fill values for storage never written).
-  Handle type = io.check(H5Dget_type(d), H5Tclose, "reading dataset " + name);
+  Handle type = io.check_read(H5Dget_type(d), H5Tclose, "reading dataset " + name);
   const hsize_t stored = H5Dget_storage_size(d), width = H5Tget_size(type);
   if (n > 0 && (width == 0 || n > stored / width))
     io.corrupt("dataset '" + name + "' claims " + std::to_string(n) + " values of " + std::to_string(width) +

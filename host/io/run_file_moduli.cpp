@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "host/io/file_errors.hpp"
 #include "host/io/run_file.hpp"
 #include "host/io/run_file_hdf5.hpp"
 
@@ -50,7 +51,7 @@ constexpr std::pair<const char*, Increments> kIncrements[] = {{"dF_N", &ModuliRe
 // The number of interacting pairs of the state, which the moduli's pair indices refer to.
 int contact_count(const Io& io, hid_t state) {
   Handle contacts = open_group(io, state, "contacts");
-  Handle i = io.check(H5Dopen2(contacts, "i", H5P_DEFAULT), H5Dclose, "opening dataset contacts/i");
+  Handle i = io.check_read(H5Dopen2(contacts, "i", H5P_DEFAULT), H5Dclose, "opening dataset contacts/i");
   return int(length_of(io, i, "i"));
 }
 
@@ -113,7 +114,7 @@ ModuliResult RunFile::read_moduli(const std::string& path, int index) {
   Handle file = open_run(io, H5F_ACC_RDONLY);
   Handle state = open_state(io, file, index);
   if (H5Lexists(state, kGroup, H5P_DEFAULT) <= 0)
-    fail(path, "state " + std::to_string(index) + " has no moduli (run `cohdem moduli` on it)");
+    throw InputFileError(path + ": state " + std::to_string(index) + " has no moduli (run `cohdem moduli` on it)");
   Handle g = open_group(io, state, kGroup);
   ModuliResult m;
   for (const auto& [name, member] : kScalars) m.*member = read_attr<double>(io, g, name);

@@ -131,10 +131,10 @@ void edit_run(const std::string& path, const std::string& what, const std::vecto
     Handle file = open_run(io, H5F_ACC_RDONLY);  // a bad original is reported as such, not as a bad copy
     format = format_of(io, file);
     if (format < kOldestEditable)
-      fail(path, what + ": format_version " + std::to_string(format) +
-                     " is read, never written to (this build writes into files of formats " +
-                     std::to_string(kOldestEditable) + " to " + std::to_string(RunFile::format_version) +
-                     "; run the scene again into a new directory)");
+      unreadable(path, what + ": format_version " + std::to_string(format) +
+                           " is read, never written to (this build writes into files of formats " +
+                           std::to_string(kOldestEditable) + " to " + std::to_string(RunFile::format_version) +
+                           "; run the scene again into a new directory)");
     const int count = count_states(io, file);
     for (const int index : states) check_index(io, index, count);
   }
@@ -176,11 +176,13 @@ void edit_run(const std::string& path, const std::string& what, const std::vecto
     at = path;
     if (edit_root) edit_file(path, edit_root);
   } catch (const std::exception& e) {
-    fail(path,
-         what + " failed at " + at + ", which is unchanged" +
-             (states.size() > 1 && format >= kFirstFormatWithStateFiles ? " (files before it hold their new results)"
-                                                                        : "") +
-             ": " + e.what());
+    const std::string message =
+        what + " failed at " + at + ", which is unchanged" +
+        (states.size() > 1 && format >= kFirstFormatWithStateFiles ? " (files before it hold their new results)" : "") +
+        ": " + e.what();
+    // A state file found damaged only now is still a damaged input; anything else, a failed write.
+    if (dynamic_cast<const DamagedRunFile*>(&e)) unreadable(path, message);
+    unwritable(path, message);
   }
 }
 

@@ -8,17 +8,19 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "host/io/file_errors.hpp"
+
 namespace cohdem::run_file_detail {
 
 namespace fs = std::filesystem;
 
 void fsync_path(const std::string& path, bool directory) {
   const int fd = ::open(path.c_str(), O_RDONLY | (directory ? O_DIRECTORY : 0));
-  if (fd < 0) throw std::runtime_error(path + ": cannot open for fsync: " + std::strerror(errno));
+  if (fd < 0) throw OutputError(path + ": cannot open for fsync: " + std::strerror(errno));
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
-  if (rc != 0) throw std::runtime_error(path + ": fsync failed: " + std::strerror(err));
+  if (rc != 0) throw OutputError(path + ": fsync failed: " + std::strerror(err));
 }
 
 std::string directory_of(const std::string& path) {

@@ -2,24 +2,28 @@
 // A text file written aside (PATH.tmp) and renamed into place once complete, so that a reader
 // never sees half a file and an export that fails leaves nothing at PATH.
 #include <cstdio>
+#include <functional>
 #include <string>
 
 namespace cohdem {
 
 class TextOutput {
  public:
-  // Throws std::runtime_error naming the path when PATH.tmp cannot be created.
+  // Throws OutputError (file_errors.hpp) naming the path when PATH.tmp cannot be created.
   explicit TextOutput(const std::string& path);
   ~TextOutput();  // removes PATH.tmp unless committed
   TextOutput(const TextOutput&) = delete;
   TextOutput& operator=(const TextOutput&) = delete;
 
-  std::FILE* file() { return file_; }
-  // Flushes, closes and renames PATH.tmp over PATH; throws std::runtime_error naming the path
-  // when a write failed (a full disk) or the rename does.
-  void commit();
+  // Calls `body` to print the text into PATH.tmp, then flushes, closes and renames it over PATH.
+  // A write that fails (a full disk, which fmt::print reports by throwing) or a failed rename
+  // throws OutputError naming the path and the system's reason; what `body` throws otherwise
+  // passes unchanged (a run file that cannot be read).
+  void write(const std::function<void(std::FILE*)>& body);
 
  private:
+  void commit();
+
   std::string path_, temporary_;
   std::FILE* file_ = nullptr;
 };

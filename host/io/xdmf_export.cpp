@@ -160,18 +160,17 @@ void write_xdmf(const std::string& run_path, const std::string& xdmf_path) {
   std::vector<StateShape> records;
   for (int k = 0; k < states; ++k) records.push_back(shape_of(RunFile::read_state(run_path, k)));
 
-  TextOutput out(xdmf_path);
-  std::FILE* f = out.file();
-  fmt::print(f,
-             "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n");
-  // Two temporal collections, the disks and the contacts: two blocks of fixed names in ParaView
-  // at every time step (one spatial collection per step would rename them from step to step).
-  fmt::print(f, "  <Grid Name=\"disks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-  for (int k = 0; k < states; ++k) write_disks(f, StateItems(f, run_name, k), k, records[k]);
-  fmt::print(f, "  </Grid>\n  <Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
-  for (int k = 0; k < states; ++k) write_contacts(f, StateItems(f, run_name, k), k, records[k]);
-  fmt::print(f, "  </Grid>\n </Domain>\n</Xdmf>\n");
-  out.commit();
+  TextOutput(xdmf_path).write([&](std::FILE* f) {
+    fmt::print(f,
+               "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"2.0\">\n <Domain>\n");
+    // Two temporal collections, the disks and the contacts: two blocks of fixed names in ParaView
+    // at every time step (one spatial collection per step would rename them from step to step).
+    fmt::print(f, "  <Grid Name=\"disks\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    for (int k = 0; k < states; ++k) write_disks(f, StateItems(f, run_name, k), k, records[k]);
+    fmt::print(f, "  </Grid>\n  <Grid Name=\"contacts\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    for (int k = 0; k < states; ++k) write_contacts(f, StateItems(f, run_name, k), k, records[k]);
+    fmt::print(f, "  </Grid>\n </Domain>\n</Xdmf>\n");
+  });
 }
 
 }  // namespace cohdem

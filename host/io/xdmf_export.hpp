@@ -9,7 +9,8 @@ namespace cohdem {
 // Writes the XDMF file at `xdmf_path` for the run file at `run_path` (read with RunFile: the
 // state count, each state's time, cell lengths and array lengths). The run file is named in
 // the XDMF by its path relative to the XDMF file's folder, so the two can be moved together.
-// Throws std::runtime_error naming the path when a file cannot be read or written.
+// Throws DamagedRunFile when the run file cannot be read and OutputError (file_errors.hpp) when
+// the XDMF file cannot be written, naming the path.
 void write_xdmf(const std::string& run_path, const std::string& xdmf_path);
 
 }  // namespace cohdem

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "host/elastic/state_moduli.hpp"
+#include "host/io/file_errors.hpp"
 #include "render/gl_renderer.hpp"
 #include "render/png_writer.hpp"
 
@@ -44,21 +45,31 @@ double write_state_picture(const std::string& run_file, const Scene& scene, int 
       picture = pictures::displacement_field(r.state, RunFile::read_state(run_file, index + 1).state, style);
       break;
     }
-    case PictureKind::increments:
-      picture = pictures::force_increments(r.state, RunFile::read_moduli(run_file, index), style);
+    case PictureKind::increments: {
+      const ModuliResult moduli = RunFile::read_moduli(run_file, index);
+      // An unstable state has no elastic response: a picture this file cannot give.
+      if (!moduli.stable)
+        throw InputFileError(fmt::format("{}: state {} is unstable ({}): no elastic response to draw", run_file, index,
+                                         moduli.failed_dof));
+      picture = pictures::force_increments(r.state, moduli, style);
       break;
+    }
   }
   render::RenderOptions options;
   options.samples = request.samples;
   const render::Image image = render::render_picture(picture, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  render::write_png(png, image,
-                    {{"Software", "cohdem"},
-                     {"Title", style.title},
-                     {"Source", fmt::format("{} state {}", run_file, index)},
-                     {"N", std::to_string(r.state.particles.size())},
-                     {scene.pressure_name(), fmt::format("{:.6g}", p_star)},
-                     {"Phi", fmt::format("{:.6f}", r.summary.phi)}});
+  try {
+    render::write_png(png, image,
+                      {{"Software", "cohdem"},
+                       {"Title", style.title},
+                       {"Source", fmt::format("{} state {}", run_file, index)},
+                       {"N", std::to_string(r.state.particles.size())},
+                       {scene.pressure_name(), fmt::format("{:.6g}", p_star)},
+                       {"Phi", fmt::format("{:.6f}", r.summary.phi)}});
+  } catch (const std::runtime_error& e) {  // the render layer knows no error type of the host
+    throw OutputError(e.what());
+  }
   return seconds;
 }
 

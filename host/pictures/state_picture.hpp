@@ -19,7 +19,9 @@ struct PictureRequest {
 
 // Renders state `index` of the run file (with the next state for displacements, the stored
 // moduli for increments) and writes `png`. Returns the seconds spent rendering (without file
-// I/O). Throws std::runtime_error / std::out_of_range naming the problem.
+// I/O). Throws DamagedRunFile for a run file it cannot read, InputFileError for a state with no
+// elastic response to draw, std::out_of_range for a state the file does not hold (or the last
+// one, for displacements) and OutputError when the picture cannot be written (file_errors.hpp).
 double write_state_picture(const std::string& run_file, const Scene& scene, int index, PictureRequest request,
                            const std::string& png);
 // The same for a state already in memory: `record` is state `index` of `run_file`.

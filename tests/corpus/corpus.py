@@ -3,6 +3,10 @@
 A part is a module of this folder with a function `cases(ctx)` that returns a list of `Case`;
 `run_corpus.py` finds every such module (scenes.py, command_lines.py, and any added beside them,
 such as damaged run files), runs each case in a folder of its own and checks the outcome.
+
+A full disk is no bad input and has no case here: `run`, `export` and `render` writing into a
+full filesystem (exit 1, the file named, every file written before intact) are checked by
+tests/full_disk.sh, which mounts a small tmpfs for them.
 """
 import dataclasses
 import hashlib
