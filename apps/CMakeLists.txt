@@ -19,8 +19,9 @@ endif()
 target_compile_definitions(cohdem PRIVATE COHDEM_PEER_DATA_DIR="${COHDEM_PEER_DATA_DIR}")
 # The observers of a scene, wired into the sample runner: also linked by the tests that run
 # whole samples.
-add_library(cohdem_observers STATIC state_observers.cpp)
-target_link_libraries(cohdem_observers PUBLIC cohdem_protocol PRIVATE cohdem_elastic cohdem_analysis cohdem_pictures)
+add_library(cohdem_observers STATIC state_observers.cpp plot_runs.cpp program_files.cpp)
+target_link_libraries(cohdem_observers PUBLIC cohdem_protocol PRIVATE cohdem_elastic cohdem_analysis cohdem_pictures
+                      fmt::fmt)
 target_compile_options(cohdem_observers PRIVATE ${COHDEM_WARNINGS})
 target_link_libraries(cohdem PRIVATE cohdem_host cohdem_observers)
 # MPI ensembles (ensemble.hpp) where an MPI is found; without it the program is one process.
@@ -29,3 +30,15 @@ if(COHDEM_MPI)
   target_compile_definitions(cohdem PRIVATE COHDEM_WITH_MPI)
 endif()
 target_compile_options(cohdem PRIVATE ${COHDEM_WARNINGS})
+
+# The files the program runs beside itself, found from its own path as PREFIX/share/cohdem
+# (program_files.hpp): installed there, and linked there in the build tree, so that the program
+# built here runs the source tree's script as edited and an installed or moved one needs no tree.
+set(COHDEM_PROGRAM_FILES ${PROJECT_SOURCE_DIR}/scripts/plot_run.py)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/cohdem)
+foreach(program_file ${COHDEM_PROGRAM_FILES})
+  get_filename_component(name ${program_file} NAME)
+  file(CREATE_LINK ${program_file} ${CMAKE_BINARY_DIR}/share/cohdem/${name} SYMBOLIC COPY_ON_ERROR)
+endforeach()
+install(TARGETS cohdem RUNTIME DESTINATION bin)
+install(FILES ${COHDEM_PROGRAM_FILES} DESTINATION share/cohdem)

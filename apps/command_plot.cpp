@@ -1,11 +1,12 @@
-// `cohdem plot RUN.h5 ... -o DIR`: the plots of analysed run files, drawn by scripts/plot_run.py.
+// `cohdem plot RUN.h5 ... -o DIR`: the plots of analysed run files, drawn by scripts/plot_run.py
+// (installed beside the program, plot_runs.hpp).
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli_checks.hpp"
 #include "commands.hpp"
-#include "host/analysis/run_analysis.hpp"
+#include "plot_runs.hpp"
 
 namespace cohdem::app {
 namespace {

@@ -243,6 +243,8 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       }
       if (out.complete) {
         fmt::print("{}: {}complete, {} states\n", path, stages_run == 0 ? "already " : "", out.states);
+        // What an observer could not do at the end (the plots), its states saved all the same.
+        if (!out.message.empty()) fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       } else if (out.failed) {
         any_failed = true;
         fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);

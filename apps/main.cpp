@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -12,6 +11,7 @@
 #include "exit_codes.hpp"
 #include "exit_status.hpp"
 #include "global_options.hpp"
+#include "program_files.hpp"
 
 namespace {
 
@@ -30,14 +30,6 @@ int run_reporting(const cohdem::app::Subcommand& s) {
   }
 }
 
-// This program's own file: the worker processes it starts are this program, wherever they change
-// directory and however it was called.
-std::string this_program(const char* argv0) {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string(argv0) : exe.string();
-}
-
 int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
   using namespace cohdem::app;
   CLI::App app{"cohdem: discrete-element simulation of cohesive powders in 2D"};
@@ -47,6 +39,7 @@ int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
   GlobalOptions global;
   add_global_options(app, global);
   const std::vector<Subcommand> subcommands = {
+    // The worker processes are this program, wherever they change directory and however it was called.
     add_run_command(app, global, ensemble, this_program(argv[0])),
     add_info_command(app),
     add_export_command(app),

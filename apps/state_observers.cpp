@@ -1,8 +1,12 @@
 #include "state_observers.hpp"
 
+#include <exception>
+#include <string>
+
 #include "host/analysis/run_analysis.hpp"
 #include "host/elastic/state_moduli.hpp"
 #include "host/pictures/state_picture.hpp"
+#include "plot_runs.hpp"
 
 namespace cohdem {
 namespace {
@@ -37,7 +41,11 @@ class AnalysisObserver : public StateObserver {
   std::string sample_complete(const Scene&, const std::string& run_file) override {
     analyze_run(run_file, true);
     const std::string plots = run_file.substr(0, run_file.size() - 3) + "_plots";
-    return plot_runs({run_file}, plots) == 0 ? "" : "the plots failed (scripts/plot_run.py): see above";
+    try {
+      return app::plot_runs({run_file}, plots) == 0 ? "" : "the plots failed (plot_run.py): see above";
+    } catch (const std::exception& e) {  // no script: the states and the analysis are saved all the same
+      return std::string("the plots failed: ") + e.what();
+    }
   }
 };
 

@@ -106,6 +106,11 @@ endforeach()
 # intact, and a resume once there is room (skipped, exit 77, where a tmpfs cannot be mounted).
 add_test(NAME full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:cohdem> ${PROJECT_SOURCE_DIR})
 set_tests_properties(full_disk PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false" SKIP_RETURN_CODE 77 TIMEOUT 300)
+# The installed program (cmake --install), moved and run outside every tree: the plots of its run
+# and of `cohdem plot`, drawn by the plot script installed beside it.
+add_test(NAME install_tree COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_tree.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_tree PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false")
 # The h5py example of docs/FILE_FORMAT.md runs as written on a fresh run file.
 add_test(NAME file_format_example COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/file_format_example.sh $<TARGET_FILE:cohdem>
          ${PROJECT_SOURCE_DIR})

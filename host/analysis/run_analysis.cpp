@@ -2,10 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
-
 #include "host/io/run_file.hpp"
 
 namespace cohdem {
@@ -65,14 +61,6 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
   }
   if (write) write_run_analysis(path, out.states, out.fit.points > 0 ? &out.fit : nullptr, out.pressure_name);
   return out;
-}
-
-int plot_runs(const std::vector<std::string>& files, const std::string& directory) {
-  std::string command = fmt::format("/usr/bin/python3 '{}/scripts/plot_run.py'", COHDEM_SOURCE_DIR);
-  for (const std::string& f : files) command += fmt::format(" '{}'", f);
-  command += fmt::format(" -o '{}'", directory);
-  const int rc = std::system(command.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
 }
 
 }  // namespace cohdem

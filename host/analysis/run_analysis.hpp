@@ -34,7 +34,4 @@ struct AnalysisOverrides {
 RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverrides& overrides = {},
                         const BootstrapOptions& bootstrap = {});
 
-// Runs scripts/plot_run.py (matplotlib) on run files; returns its exit status.
-int plot_runs(const std::vector<std::string>& run_files, const std::string& directory);
-
 }  // namespace cohdem
