@@ -148,10 +148,18 @@ bool any_run_file(const Scene& scene) {
   return false;
 }
 
+// The campaign summary (campaign.csv, campaign.h5) from the run files as they are now, said on
+// its own line each time it is written.
+void write_summary(const Scene& scene) {
+  const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
+  fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
+}
+
 // The samples `indices` of the campaign in this process, `batch` at a time stepped together
 // (host/dynamics/lockstep.hpp), in turn when `batch` is 1. `worker`: this process is one of a
 // campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to the
-// process that started it; `summary`: this process writes the summary after each sample.
+// process that started it; `summary`: this process writes the summary between its samples (a
+// campaign killed outright keeps one of every sample finished), run_command once after the last.
 int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
              bool summary, int batch) {
   try {
@@ -179,6 +187,7 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
     count_done();
     bool any_failed = false;
     int stopped_by = 0;  // the signal that stopped a sample
+    int ended = 0;       // samples of `indices` run to their end or their stop
     const auto run_one = [&](int k, Lockstep* lockstep) {
       const SampleId& id = samples[k];
       const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
@@ -251,7 +260,9 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       }
       counted[k] = dynamic_stages(id.type, plans.at(id.type).size());  // a stopped sample has no more to do
       count_done();
-      if (summary && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
+      // Only a sample that saved a state here changes the summary.
+      ++ended;
+      if (summary && stages_run > 0 && ended < int(indices.size()) && any_run_file(scene)) write_summary(scene);
     };
     for (size_t first = 0; first < indices.size() && stopped_by == 0; first += size_t(batch)) {
       const size_t last = std::min(indices.size(), first + size_t(batch));
@@ -403,7 +414,7 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
             end.seconds, end.status,
             left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs)) : "");
         std::fflush(stdout);
-        if (lead && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
+        if (lead && left > 0 && any_run_file(scene)) write_summary(scene);  // the last: below
       });
     } catch (const std::exception& e) {
       status = worse_exit(status, report_error(e));
@@ -413,8 +424,7 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
   // A run file refused as damaged leaves every file as it was, the summary included.
   if (lead && any_run_file(scene) && status != kExitBadInput) {
     try {
-      const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
-      fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
+      write_summary(scene);
     } catch (const std::exception& e) {  // a damaged run file was reported by its sample already
       status = worse_exit(status, report_error(e, "campaign summary not written: "));
     }

@@ -31,6 +31,10 @@ same_as_reference() {  # same_as_reference DIR WHAT
 scene ref > ref.toml
 "$cohdem" --threads 1 run ref.toml --jobs 1 > ref.log 2>&1 || { cat ref.log; echo "FAIL: reference run"; exit 1; }
 grep -q 'processes: 1 thread(s), one sample at a time' ref.log || { cat ref.log; echo "FAIL: --jobs 1 layout"; exit 1; }
+# The summary is written between two samples (a campaign killed outright keeps one of the samples
+# finished) and once at the end: 4 writes for 4 samples, never the same summary twice.
+summaries() { grep -c '^campaign summary: ' "$1" || true; }
+[ "$(summaries ref.log)" = 4 ] || { cat ref.log; echo "FAIL: $(summaries ref.log) summary writes, expected 4"; exit 1; }
 # The consolidation formula is the model's for cohesive compressions (P*): not fitted here, and said so.
 "$cohdem" analyze --no-write ref/cohesionless_s1.h5 > analyze.log 2>&1 || { cat analyze.log; echo "FAIL: analyze"; exit 1; }
 grep -q 'consolidation fit: not made: .* cohesive compressions' analyze.log ||
@@ -55,6 +59,7 @@ scene jobs > jobs.toml
 "$cohdem" run jobs.toml --jobs 2 > jobs.log 2>&1 || { cat jobs.log; echo "FAIL: --jobs 2 run"; exit 1; }
 grep -q 'processes: 2 worker processes of 1 thread(s)' jobs.log || { cat jobs.log; echo "FAIL: --jobs 2 layout"; exit 1; }
 [ "$(grep -c '^campaign: [1-4] of 4 samples finished' jobs.log)" = 4 ] || { cat jobs.log; echo "FAIL: worker ends"; exit 1; }
+[ "$(summaries jobs.log)" = 4 ] || { cat jobs.log; echo "FAIL: $(summaries jobs.log) summary writes, expected 4"; exit 1; }
 same_as_reference jobs "--jobs 2"
 # A worker's sample index outside the campaign is bad input.
 set +e
