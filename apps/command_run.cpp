@@ -19,6 +19,7 @@
 #include "core_count.hpp"
 #include "ensemble.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "host/dynamics/interruption.hpp"
 #include "host/dynamics/lockstep.hpp"
 #include "host/io/run_file.hpp"
@@ -27,7 +28,6 @@
 #include "host/protocol/sample_file.hpp"
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
-#include "host/state/finite_watchdog.hpp"
 #include "kernels/batched_launch.hpp"
 #include "output_lock.hpp"
 #include "state_observers.hpp"
@@ -148,10 +148,18 @@ bool any_run_file(const Scene& scene) {
   return false;
 }
 
+// The campaign summary (campaign.csv, campaign.h5) from the run files as they are now, said on
+// its own line each time it is written.
+void write_summary(const Scene& scene) {
+  const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
+  fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
+}
+
 // The samples `indices` of the campaign in this process, `batch` at a time stepped together
 // (host/dynamics/lockstep.hpp), in turn when `batch` is 1. `worker`: this process is one of a
 // campaign's workers (campaign_workers.hpp), which leaves the campaign's clock and summary to the
-// process that started it; `summary`: this process writes the summary after each sample.
+// process that started it; `summary`: this process writes the summary between its samples (a
+// campaign killed outright keeps one of every sample finished), run_command once after the last.
 int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std::vector<int>& indices, bool worker,
              bool summary, int batch) {
   try {
@@ -169,6 +177,7 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
     RemainingEstimate estimate(std::move(planned), batch);
     bool any_failed = false;
     int stopped_by = 0;  // the signal that stopped a sample
+    int ended = 0;       // samples of `indices` run to their end or their stop
     const auto run_one = [&](int k, Lockstep* lockstep) {
       const SampleId& id = samples[k];
       const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
@@ -232,12 +241,16 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       }
       if (out.complete) {
         fmt::print("{}: {}complete, {} states\n", path, stages_run == 0 ? "already " : "", out.states);
+        // What an observer could not do at the end (the plots), its states saved all the same.
+        if (!out.message.empty()) fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       } else if (out.failed) {
         any_failed = true;
         fmt::print(stderr, "cohdem: {}: {}\n", path, out.message);
       }
       estimate.abandon(slot.at(k));  // done, or stopped: no more to do
-      if (summary && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
+      // Only a sample that saved a state here changes the summary.
+      ++ended;
+      if (summary && stages_run > 0 && ended < int(indices.size()) && any_run_file(scene)) write_summary(scene);
     };
     for (size_t first = 0; first < indices.size() && stopped_by == 0; first += size_t(batch)) {
       const size_t last = std::min(indices.size(), first + size_t(batch));
@@ -252,18 +265,11 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
     }
     if (stopped_by != 0) return stopped_by == SIGTERM ? kExitTerminated : kExitInterrupted;
     return any_failed ? kExitNotEquilibrated : kExitSuccess;
-  } catch (const NumericalFailure& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitNumericalFailure;
-  } catch (const SceneError& e) {  // an input the preparation cannot use (the message names the key)
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
-  } catch (const DamagedRunFile& e) {  // a run file to resume that cannot be read (the message names it)
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitFailure;
+    // A status, not an exception, leaves this process's share: the campaign summary and the
+    // ensemble's agreement on one status come after (exit_status.hpp maps it: a NaN 4, a scene
+    // the preparation cannot use or a run file to resume that cannot be read 2, a full disk 1).
+    return report_error(e);
   }
 }
 
@@ -317,29 +323,19 @@ Layout choose_layout(const RunOptions& o, const GlobalOptions& global, const Ens
 int run_command(const RunOptions& options, const GlobalOptions& global, const Ensemble& ensemble,
                 const std::string& self) {
   catch_stop_signals();
-  Scene scene;
-  try {
-    scene = load_scene(options.scene_path);
-    // A sample file is read now: a bad one is refused before anything runs (with --check too),
-    // and its disk count is the scene's N from here on.
-    if (!scene.sample.from.empty()) scene.sample.n = sample_from_file(scene).particles.size();
-  } catch (const SceneError& e) {
-    fmt::print(stderr, "cohdem: {}\n", e.what());
-    return kExitBadInput;
-  }
+  Scene scene = load_scene(options.scene_path);  // a SceneError is reported by main (exit_status.hpp)
+  // A sample file is read now: a bad one is refused before anything runs (with --check too), and
+  // its disk count is the scene's N from here on.
+  if (!scene.sample.from.empty()) scene.sample.n = sample_from_file(scene).particles.size();
   if (!options.output.empty()) scene.output.directory = options.output;
-  if (const std::string problem = output_folder_problem(scene.output.directory); !problem.empty()) {
-    fmt::print(stderr, "cohdem: {} = '{}': {}\n", options.output.empty() ? "scene output.directory" : "--output",
-               scene.output.directory, problem);
-    return kExitBadInput;
-  }
+  if (const std::string problem = output_folder_problem(scene.output.directory); !problem.empty())
+    throw BadInput(fmt::format("{} = '{}': {}", options.output.empty() ? "scene output.directory" : "--output",
+                               scene.output.directory, problem));
   const std::vector<SampleId> samples = campaign_samples(scene);
   if (options.sample_index >= 0) {  // a worker of a campaign (campaign_workers.hpp)
-    if (options.sample_index >= int(samples.size())) {
-      fmt::print(stderr, "cohdem: --sample-index {}: the scene's campaign has {} sample(s) (0 to {})\n",
-                 options.sample_index, samples.size(), samples.size() - 1);
-      return kExitBadInput;
-    }
+    if (options.sample_index >= int(samples.size()))
+      throw BadInput(fmt::format("--sample-index {}: the scene's campaign has {} sample(s) (0 to {})",
+                                 options.sample_index, samples.size(), samples.size() - 1));
     // Whole lines, so that the workers' lines do not cut into each other's.
     std::setvbuf(stdout, nullptr, _IOLBF, 1 << 16);
     return with_kokkos(global, [&] { return run_here(scene, samples, {options.sample_index}, true, false, 1); });
@@ -347,13 +343,11 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
   // This rank's share: the samples k, k + K, ... (ensemble.hpp).
   std::vector<int> mine;
   for (int k = ensemble.rank; k < int(samples.size()); k += ensemble.size) mine.push_back(k);
-  if (options.batch > 1 && options.jobs > 1) {
-    fmt::print(stderr,
-               "cohdem: --jobs {} and --batch {}: choose one: samples in worker processes (--jobs), or stepped "
-               "together in this process (--batch)\n",
-               options.jobs, options.batch);
-    return kExitBadInput;
-  }
+  if (options.batch > 1 && options.jobs > 1)
+    throw BadInput(fmt::format(
+        "--jobs {} and --batch {}: choose one: samples in worker processes (--jobs), or stepped together in this "
+        "process (--batch)",
+        options.jobs, options.batch));
   const Layout layout = choose_layout(options, global, ensemble, std::max<int>(1, mine.size()), scene.sample.n);
   const bool lead = ensemble.rank == 0;
   if (lead) {
@@ -408,25 +402,19 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
             end.seconds, end.status,
             left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs)) : "");
         std::fflush(stdout);
-        if (lead && any_run_file(scene)) write_campaign_summary(scene, campaign_rows(scene));
+        if (lead && left > 0 && any_run_file(scene)) write_summary(scene);  // the last: below
       });
     } catch (const std::exception& e) {
-      fmt::print(stderr, "cohdem: {}\n", e.what());
-      status = worse_exit(status, kExitFailure);
+      status = worse_exit(status, report_error(e));
     }
   }
   ensemble_barrier(ensemble);  // every rank's samples are done: the summary covers them all
   // A run file refused as damaged leaves every file as it was, the summary included.
   if (lead && any_run_file(scene) && status != kExitBadInput) {
     try {
-      const std::string csv = write_campaign_summary(scene, campaign_rows(scene));
-      fmt::print("campaign summary: {} (and campaign.h5)\n", csv);
-    } catch (const DamagedRunFile& e) {  // reported by its sample already
-      fmt::print(stderr, "cohdem: campaign summary not written: {}\n", e.what());
-      status = worse_exit(status, kExitBadInput);
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "cohdem: {}\n", e.what());
-      status = worse_exit(status, kExitFailure);
+      write_summary(scene);
+    } catch (const std::exception& e) {  // a damaged run file was reported by its sample already
+      status = worse_exit(status, report_error(e, "campaign summary not written: "));
     }
   }
   return ensemble_worst_exit(ensemble, status);

@@ -4,13 +4,14 @@
 #include <CLI/CLI.hpp>
 
 #include <exception>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "exit_status.hpp"
 #include "global_options.hpp"
+#include "program_files.hpp"
 
 namespace {
 
@@ -19,24 +20,14 @@ std::string failure_message(const CLI::App* app, const CLI::Error& e) {
   return fmt::format("cohdem: {}\nRun with {} for more information.\n", e.what(), app->get_help_ptr()->get_name());
 }
 
-// The subcommand's exit status. The subcommands report what they can name themselves; what
-// escapes them is an input they could not use (a data file that does not read), said here
-// rather than by an abort.
+// The subcommand's exit status: what it returns, or what it threw, mapped and reported once
+// under its name (exit_status.hpp) rather than by an abort.
 int run_reporting(const cohdem::app::Subcommand& s) {
   try {
     return s.run();
   } catch (const std::exception& e) {
-    fmt::print(stderr, "cohdem: {}: {}\n", s.cli->get_name(), e.what());
-    return cohdem::app::kExitBadInput;
+    return cohdem::app::report_error(e, s.cli->get_name() + ": ");
   }
-}
-
-// This program's own file: the worker processes it starts are this program, wherever they change
-// directory and however it was called.
-std::string this_program(const char* argv0) {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string(argv0) : exe.string();
 }
 
 int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
@@ -48,6 +39,7 @@ int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
   GlobalOptions global;
   add_global_options(app, global);
   const std::vector<Subcommand> subcommands = {
+    // The worker processes are this program, wherever they change directory and however it was called.
     add_run_command(app, global, ensemble, this_program(argv[0])),
     add_info_command(app),
     add_export_command(app),
