@@ -59,6 +59,19 @@ TEST(RemainingEstimate, OneSampleCarriesItsStatesAlikeOver) {
   EXPECT_EQ(e.campaign_seconds(), 0.0);
 }
 
+// A compression step costs less as the packing stiffens: the last three steps, not all, say what
+// the next one costs.
+TEST(RemainingEstimate, StatesAlikeAreRememberedByTheirLastThree) {
+  std::vector<Stage> plan(6, stage(Stage::Kind::relax, Branch::compression));
+  RemainingEstimate e({{SampleType::type1, plan, 0}}, 1);
+  e.finished(0, 0, 40.0);
+  e.finished(0, 1, 30.0);
+  e.finished(0, 2, 20.0);
+  e.finished(0, 3, 10.0);
+  EXPECT_EQ(e.state_seconds(0, 4), 20.0);
+  EXPECT_EQ(e.campaign_seconds(), 2 * 20.0);
+}
+
 TEST(RemainingEstimate, TheSameStateOfAnotherSampleComesFirst) {
   RemainingEstimate e({{SampleType::type2, type2_plan(), 0}, {SampleType::type2, type2_plan(), 0}}, 1);
   e.finished(0, 1, 400.0);

@@ -5,7 +5,17 @@
 
 namespace cohdem {
 
-double RemainingEstimate::Mean::value() const { return count > 0 ? sum / count : NAN; }
+void RemainingEstimate::Mean::add(double s) {
+  seconds.push_back(s);
+  if (window > 0 && seconds.size() > window) seconds.erase(seconds.begin());
+}
+
+double RemainingEstimate::Mean::value() const {
+  if (seconds.empty()) return NAN;
+  double sum = 0;
+  for (const double s : seconds) sum += s;
+  return sum / double(seconds.size());
+}
 
 RemainingEstimate::RemainingEstimate(std::vector<PlannedSample> samples, int concurrent)
     : samples_(std::move(samples)), concurrent_(std::max(1, concurrent)) {
@@ -18,13 +28,11 @@ RemainingEstimate::RemainingEstimate(std::vector<PlannedSample> samples, int con
 void RemainingEstimate::finished(int sample, int index, double wall_seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
   const Stage& st = samples_[sample].plan[index];
-  const auto add = [&](Mean& m) {
-    m.sum += wall_seconds;
-    ++m.count;
-  };
-  add(by_state_[{samples_[sample].type, index}]);
-  add(by_likeness_[{st.kind, st.branch}]);
-  if (st.kind == Stage::Kind::relax) add(relaxations_);
+  by_state_[{samples_[sample].type, index}].add(wall_seconds);
+  Mean& alike = by_likeness_[{st.kind, st.branch}];
+  alike.window = kRecent;
+  alike.add(wall_seconds);
+  if (st.kind == Stage::Kind::relax) relaxations_.add(wall_seconds);
   next_[sample] = std::max(next_[sample], index + 1);
   running_[sample] = {-1, 0.0};
 }

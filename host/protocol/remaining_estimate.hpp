@@ -1,7 +1,8 @@
 #pragma once
 // The estimate of the wall time a campaign has left, from the wall times its states took so far
 // in this process: a state is expected to take what the same state of the other samples took, or
-// else what the states alike in kind and branch took (docs/PERFORMANCE.md, "Progress estimates").
+// else what the last states alike in kind and branch took (docs/PERFORMANCE.md, "Progress
+// estimates").
 // It is an estimate, shown apart from a state's budget; progress lines only read it, nothing of a
 // run depends on it. Thread-safe: samples stepped together report from their own threads.
 #include <map>
@@ -41,9 +42,11 @@ class RemainingEstimate {
  private:
   // The states alike in cost: one kind, one branch (a compression state, an aggregation, ...).
   using Likeness = std::pair<Stage::Kind, Branch>;
+  // The mean wall time of the last `window` states added (of all of them when `window` is 0).
   struct Mean {
-    double sum = 0;
-    int count = 0;
+    std::vector<double> seconds;
+    size_t window = 0;  // 0: every state
+    void add(double s);
     double value() const;
   };
   double state_seconds_locked(int sample, int index) const;
@@ -53,8 +56,11 @@ class RemainingEstimate {
   std::vector<std::pair<int, double>> running_;  // per sample: state and its elapsed seconds
   int concurrent_ = 1;
   std::map<std::pair<SampleType, int>, Mean> by_state_;  // the same state of the same type
+  // States alike follow a trend along a branch (a compression step costs less as the packing
+  // stiffens), so they are remembered by their last few.
+  static constexpr size_t kRecent = 3;
   std::map<Likeness, Mean> by_likeness_;
-  Mean relaxations_;  // every relaxation: the last resort of a relaxation not met before
+  Mean relaxations_{{}, kRecent};  // the last relaxations: the resort of a relaxation unlike any before
   mutable std::mutex mutex_;
 };
 
