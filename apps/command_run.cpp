@@ -397,10 +397,11 @@ int run_command(const RunOptions& options, const GlobalOptions& global, const En
           fmt::print(stderr, "cohdem: the worker of {} could not start {}\n", name, self);
         // At most: the samples left, at the pace of those done, `jobs` at a time.
         const int left = int(mine.size()) - finished;
-        fmt::print(
-            "campaign: {} of {} samples finished ({} after {:.1f} s, status {}){}\n", finished, mine.size(), name,
-            end.seconds, end.status,
-            left > 0 ? fmt::format(", about {} left", seconds(worker_seconds / finished * left / layout.jobs)) : "");
+        fmt::print("campaign: {} of {} samples finished ({} after {:.1f} s, status {}){}\n", finished, mine.size(),
+                   name, end.seconds, end.status,
+                   left > 0 ? fmt::format(", about {} left (estimate)",
+                                          seconds(worker_seconds / finished * left / layout.jobs))
+                            : "");
         std::fflush(stdout);
         if (lead && left > 0 && any_run_file(scene)) write_summary(scene);  // the last: below
       });

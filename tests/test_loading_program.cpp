@@ -268,9 +268,9 @@ std::string cohesive(const std::string& numerics = "") {
 // stops the coasting in 62 T0; it acts only while the cell moves, so every saved state still
 // meets the criteria at its pressure (docs/ACCURACY.md, "A slow P* = 0 relaxation: a cell that coasts").
 TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity) {
-  const auto states = run(
-      cohesive("cell_damping = 1.0\n") + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
-      SampleType::type2);
+  const auto states = run(cohesive("cell_damping = 1.0\n") +
+                              "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 2\ndecompress = true\n",
+                          SampleType::type2);
   ASSERT_EQ(states.size(), 8u);  // fluid, aggregated, P*=0, 0.01, 0.0316, 0.1, 0.0316, 0.01
   EXPECT_EQ(cluster_count(200, states[1].state.contacts), 1);
   double top = 0;
@@ -284,8 +284,8 @@ TEST_F(ShortRuns, Type2AggregatesIntoOneClusterThenCompressesAndKeepsItsDensity)
 }
 
 TEST_F(ShortRuns, Type1CompressesFromTheFluidAtRest) {
-  const auto states = run(cohesive() + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n",
-                          SampleType::type1);
+  const auto states =
+      run(cohesive() + "[program]\nP_star = 0.01\nP_star_max = 0.1\nsteps_per_decade = 1\n", SampleType::type1);
   ASSERT_EQ(states.size(), 3u);
   EXPECT_GT(states[2].summary.phi, states[1].summary.phi);
   EXPECT_GT(states[1].summary.phi, 0.36);
@@ -342,9 +342,8 @@ TEST_F(ShortRuns, CohesionlessGasStartsWithItsMaxwellEnergy) {
 TEST_F(ShortRuns, AStateOutOfBudgetIsMarkedAndStopsOrContinuesAsTheSceneSays) {
   for (const char* policy : {"stop", "continue"}) {
     std::filesystem::remove_all(dir_);
-    Scene s =
-        scene_of(cohesive() + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
-                 "max_time = 0.05\non_failure = \"" + policy + "\"\n[output]\nprogress_seconds = 1e9\n");
+    Scene s = scene_of(cohesive() + "[program]\nP_star = 0.01\nP_star_max = 0.0316\nsteps_per_decade = 2\n" +
+                       "max_time = 0.05\non_failure = \"" + policy + "\"\n[output]\nprogress_seconds = 1e9\n");
     s.sample.n = 100;
     s.output.directory = dir_.string();
     const SampleId id{SampleType::type1, 1};

@@ -18,10 +18,10 @@ Stage stage(Stage::Kind kind, Branch branch) {
 
 // fluid, aggregation, P* = 0, three compression states, two decompression states.
 std::vector<Stage> type2_plan() {
-  return {stage(Stage::Kind::fluid, Branch::preparation),         stage(Stage::Kind::aggregate, Branch::preparation),
-          stage(Stage::Kind::relax, Branch::preparation),         stage(Stage::Kind::relax, Branch::compression),
-          stage(Stage::Kind::relax, Branch::compression),         stage(Stage::Kind::relax, Branch::compression),
-          stage(Stage::Kind::relax, Branch::decompression),       stage(Stage::Kind::relax, Branch::decompression)};
+  return {stage(Stage::Kind::fluid, Branch::preparation),   stage(Stage::Kind::aggregate, Branch::preparation),
+          stage(Stage::Kind::relax, Branch::preparation),   stage(Stage::Kind::relax, Branch::compression),
+          stage(Stage::Kind::relax, Branch::compression),   stage(Stage::Kind::relax, Branch::compression),
+          stage(Stage::Kind::relax, Branch::decompression), stage(Stage::Kind::relax, Branch::decompression)};
 }
 
 TEST(RemainingEstimate, NoEstimateBeforeAnythingAlikeWasMeasured) {

@@ -29,9 +29,7 @@ void RemainingEstimate::finished(int sample, int index, double wall_seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
   const Stage& st = samples_[sample].plan[index];
   by_state_[{samples_[sample].type, index}].add(wall_seconds);
-  Mean& alike = by_likeness_[{st.kind, st.branch}];
-  alike.window = kRecent;
-  alike.add(wall_seconds);
+  by_likeness_.try_emplace({st.kind, st.branch}, Mean{{}, kRecent}).first->second.add(wall_seconds);
   if (st.kind == Stage::Kind::relax) relaxations_.add(wall_seconds);
   next_[sample] = std::max(next_[sample], index + 1);
   running_[sample] = {-1, 0.0};

@@ -52,7 +52,7 @@ class RemainingEstimate {
   double state_seconds_locked(int sample, int index) const;
 
   std::vector<PlannedSample> samples_;
-  std::vector<int> next_;  // the first state not finished, per sample
+  std::vector<int> next_;                        // the first state not finished, per sample
   std::vector<std::pair<int, double>> running_;  // per sample: state and its elapsed seconds
   int concurrent_ = 1;
   std::map<std::pair<SampleType, int>, Mean> by_state_;  // the same state of the same type
