@@ -58,7 +58,7 @@ say "building Kokkos ($backend), logs in $cache/kokkos-$backend-*.log"
 start=$SECONDS
 rm -rf "$bdir"
 run "$cache/kokkos-$backend-configure.log" cmake -S "$src" -B "$bdir" "${opts[@]}"
-run "$cache/kokkos-$backend-build.log" cmake --build "$bdir" -j "$(nproc)"
+run "$cache/kokkos-$backend-build.log" cmake --build "$bdir" -j "${COHDEM_BUILD_JOBS:-$(nproc)}"
 rm -rf "$cache/kokkos-$backend"
 run "$cache/kokkos-$backend-install.log" cmake --install "$bdir"
 rm -rf "$bdir"

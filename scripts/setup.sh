@@ -5,6 +5,7 @@
 # usage: scripts/setup.sh [--cuda] [--no-build] [--build-dir DIR]
 #   Kokkos_ROOT=/path  use that Kokkos install instead of building one
 #   COHDEM_CACHE=/path where built Kokkos installs are kept (default ~/.cache/cohdem)
+#   COHDEM_BUILD_JOBS=J compile jobs (default: one per core)
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -90,5 +91,5 @@ fi
 say "configuring $build_dir"
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DKokkos_ROOT="$kokkos_prefix" "${cxx_args[@]}" >/dev/null
 say "building"
-cmake --build "$build_dir" -j "$(nproc)"
+cmake --build "$build_dir" -j "${COHDEM_BUILD_JOBS:-$(nproc)}"
 say "done: $build_dir"
