@@ -43,23 +43,23 @@ void print_run(const std::string& path, const RunAnalysis& a) {
   fmt::print("{}: {} equilibrium states\n", path, a.states.size());
   fmt::print(
       "{:>5} {:<26} {:>9} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6} {:>6} {:>6} {:>9} {:>9} {:>15} {:>7} {:>13} "
-      "{:>11} {:>7}\n",
+      "{:>11} {:>7} {:>6} {:>6} {:>6} {:>6}\n",
       "state", "label", a.pressure_name, "Phi", "z", "z+", "z-", "z0", "dist", "x22", "x0", "z*", "<F_N>", "7piaP/9zF",
-      "kept/lost/new", "Phi_m", "d_F", "xi", "xi'");
+      "kept/lost/new", "Phi_m", "d_F", "xi", "xi'", "q/p", "a_c", "a_n", "a_t");
   for (std::size_t q = 0; q < a.states.size(); ++q) {
     const auto& [k, s] = a.states[q];
     const auto& f = s.density.fit;
     fmt::print(
         "{:>5} {:<26} {:>9.4g} {:>7.4f} {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f} {:>5} {:>6.3f} {:>6.3f} {:>6.3f} "
-        "{:>9.4g} {:>9.4g} {:>15} {:>7.4f} {:>13} {:>11} {:>7.3g}\n",
+        "{:>9.4g} {:>9.4g} {:>15} {:>7.4f} {:>13} {:>11} {:>7.3g} {:>6.3f} {:>6.3f} {:>6.3f} {:>6.3f}\n",
         k, a.labels[q], s.pressure_reduced, s.summary.phi, s.summary.z, s.summary.z_plus, s.summary.z_minus,
         s.summary.z_zero, s.summary.distant, s.x22, s.x0, s.z_star, s.mean_fn, s.mean_fn_predicted,
         s.changes.maintained < 0
             ? std::string("-")
             : fmt::format("{}/{}/{}", s.changes.maintained, s.changes.destroyed, s.changes.created),
         s.density.phi_mesh, std::isnan(f.d_f) ? std::string("-") : fmt::format("{:.3f}+-{:.3f}", f.d_f, f.d_f_error),
-        std::isnan(f.xi) ? std::string("-") : fmt::format("{:.3g}+-{:.2g}", f.xi, f.xi_error),
-        s.density.pores.xi_prime);
+        std::isnan(f.xi) ? std::string("-") : fmt::format("{:.3g}+-{:.2g}", f.xi, f.xi_error), s.density.pores.xi_prime,
+        s.q_over_p, s.fabric.a_c, s.fabric.a_n, s.fabric.a_t);
   }
   const ConsolidationFit& c = a.fit;
   const std::string p = a.pressure_name.substr(0, 1);

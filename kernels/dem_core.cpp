@@ -28,6 +28,16 @@ void DemCore::set_contacts(const ContactSnapshot& contacts) {
   list_valid_ = false;
 }
 
+void DemCore::shift_images(int k) {
+  Vec2View s = particles_.reduced_position();
+  const double shift = k;
+  Kokkos::parallel_for(
+      "cohdem::shift_images", Kokkos::RangePolicy<ExecSpace>(0, particles_.size()),
+      KOKKOS_LAMBDA(int i) { s(i, 0) = fold_reduced(s(i, 0) + shift * s(i, 1)); });
+  pack_kinematics(particles_);
+  list_valid_ = false;
+}
+
 void DemCore::ensure_partials() {
   const int pair_chunks = std::max(1, chunk_count(contacts_.size()));
   if (int(pair_partials_.extent(0)) != pair_chunks) {
@@ -131,8 +141,7 @@ void DemCore::forces_and_kick(const std::vector<ForceRequest>& all, bool kick) {
       launched[k] = true;
       // Positions at the end of the step; strain rates of the step for the affine relative velocity.
       PeriodicCell at_end = requests[k].cell;
-      at_end.strain_rate[0] = requests[k].mid.strain_rate[0];
-      at_end.strain_rate[1] = requests[k].mid.strain_rate[1];
+      at_end.take_rates_of(requests[k].mid);
       jobs.push_back(PairJob{&c.particles_, &c.contacts_, at_end, requests[k].dt, c.pair_partials_});
     }
     compute_pair_forces(lead.params_, jobs, lead.pair_loop_);
@@ -167,6 +176,9 @@ StepTotals DemCore::read_totals() const {
   t.viscous[0][0] = parts[kViscousXX];
   t.viscous[0][1] = t.viscous[1][0] = parts[kViscousXY];
   t.viscous[1][1] = parts[kViscousYY];
+  t.viscous[0][2] = t.viscous[2][0] = parts[kViscousXXXY];
+  t.viscous[1][2] = t.viscous[2][1] = parts[kViscousXYYY];
+  t.viscous[2][2] = parts[kViscousXY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];
   t.momentum[0] = parts[kMomentumX];

@@ -16,10 +16,12 @@ namespace cohdem {
 // Deterministic totals of one force evaluation (and of the kick that follows it).
 struct StepTotals {
   double virial[2][2] = {{0, 0}, {0, 0}};  // sum over pairs of F_ij^a r_ij^b
-  // How the virial answers a change of the cell's strain rates within a step, through the normal
-  // dashpots of the contacts: d virial_aa / d eps_dot_b = -viscous[a][b], the sum over contacts
-  // of alpha_N (r_a r_b)^2 / |r|^2 (host/dynamics/cell_control.hpp treats it implicitly).
-  double viscous[2][2] = {{0, 0}, {0, 0}};
+  // How the virial answers a change of the cell's rates within a step, through the normal
+  // dashpots of the contacts: over the components c = (xx, yy, xy) of the virial and the rates
+  // d = (e1, e2, shear) of PeriodicCell, d virial_c / d rate_d = -viscous[c][d], the sum over
+  // contacts of alpha_N q_c q_d / |r|^2 with q = (r_x^2, r_y^2, r_x r_y), a symmetric matrix
+  // (host/dynamics/cell_control.hpp treats it implicitly).
+  double viscous[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
   double kinetic_translation = 0.0, kinetic_rotation = 0.0;
   double free_rotation = 0.0;  // rotational energy of disks without any interacting pair
   double max_force = 0.0, max_torque = 0.0;
@@ -76,6 +78,11 @@ class DemCore {
   // each sample's state and totals are bitwise those of its own step(), whatever the batch (a
   // neighbor rebuild is still one sample's own). step() is the batch of one.
   static void step_together(std::vector<StepRequest>& requests);
+
+  // The cell re-mapped from tilt t to t - k L1 (the same images: host/dynamics/simulation.cpp):
+  // each disk's reduced x becomes s_x + k s_y, folded. The next step rebuilds the neighbor list,
+  // carrying every pair's history (its nearest image is the same pair of disks).
+  void shift_images(int k);
 
   // The balance of the static forces at the last evaluation (static_balance.hpp).
   StaticBalance static_balance() const { return cohdem::static_balance(particles_, contacts_); }

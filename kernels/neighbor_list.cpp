@@ -141,6 +141,8 @@ bool NeighborList::needs_rebuild(double max_displacement, const PeriodicCell& ce
   for (int a = 0; a < 2; ++a) {
     strain = std::max(strain, std::abs(cell.length[a] / cell_ref_.length[a] - 1.0));
   }
+  // A change of tilt moves r_x by (d tilt / L2) r_y, on top of the stretches.
+  if (cell.tilt != cell_ref_.tilt) strain += std::abs(cell.tilt - cell_ref_.tilt) / cell.length[1];
   const double cutoff = settings_.d_max + settings_.range + settings_.skin;
   return 2.0 * max_displacement + strain * cutoff > settings_.skin;
 }
@@ -150,19 +152,26 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell, c
   const int n = particles.size();
   const double reach = settings_.range + settings_.skin;  // largest listed gap
   const double cutoff = settings_.d_max + reach;
+  const double width[2] = {cell.width(0), cell.width(1)};
   for (int a = 0; a < 2; ++a) {
-    if (cell.length[a] < 2.0 * cutoff) {
+    if (width[a] < 2.0 * cutoff) {
       std::ostringstream msg;
-      msg << "periodic cell length L" << a + 1 << " = " << cell.length[a] << " is below twice the neighbor cutoff ("
-          << 2.0 * cutoff << "): the nearest-image convention needs a larger cell";
+      if (cell.tilt == 0.0)
+        msg << "periodic cell length L" << a + 1 << " = " << cell.length[a];
+      else
+        msg << "periodic cell width " << a + 1 << " = " << width[a] << " (lengths " << cell.length[0] << ", "
+            << cell.length[1] << ", tilt " << cell.tilt << ")";
+      msg << " is below twice the neighbor cutoff (" << 2.0 * cutoff
+          << "): the nearest-image convention needs a larger cell";
       throw CellTooSmall(msg.str());
     }
   }
-  // Bins at least a cutoff wide, and at most 2 sqrt(N) + 3 along a side: a dilute sample would
+  // Bins at least a cutoff wide (across the faces of a sheared cell: the bins are parallelograms
+  // of reduced coordinates), and at most 2 sqrt(N) + 3 along a side: a dilute sample would
   // otherwise allocate a bin for every empty patch of its cell (the list is the same either way).
   const double most = 2.0 * std::sqrt(double(n)) + 3.0;
-  const BinGrid grid{std::max(1, int(std::min(cell.length[0] / cutoff, most))),
-                     std::max(1, int(std::min(cell.length[1] / cutoff, most)))};
+  const BinGrid grid{std::max(1, int(std::min(width[0] / cutoff, most))),
+                     std::max(1, int(std::min(width[1] / cutoff, most)))};
   const int n_bins = grid.nx * grid.ny;
 
   Vec2View s = particles.reduced_position();

@@ -64,14 +64,15 @@ KOKKOS_INLINE_FUNCTION PairResponse<R, Mask> respond(const Law& law, const Perio
   const R tx = -ny, ty = nx;
   const R h = dist - a.radius - b.radius;
   const Mask contact = h < 0.0;
-  R ux, uy;
-  cell.affine_velocity(g.rx, g.ry, ux, uy);
   // Contact-point velocity of j relative to i over the step (half-step velocities).
-  const R vrx = b.vx - a.vx + ux, vry = b.vy - a.vy + uy;
+  R vrx = b.vx - a.vx, vry = b.vy - a.vy;
+  cell.add_affine_velocity(g.rx, g.ry, vrx, vry);
   const R slip = (vrx * tx + vry * ty) - (a.omega * a.radius + b.omega * b.radius);
   const R spin = a.omega - b.omega;
   // Normal rate at the end of the step, for the dashpot.
-  const R h_rate = (b.pvx - a.pvx + ux) * nx + (b.pvy - a.pvy + uy) * ny;
+  R pvrx = b.pvx - a.pvx, pvry = b.pvy - a.pvy;
+  cell.add_affine_velocity(g.rx, g.ry, pvrx, pvry);
+  const R h_rate = pvrx * nx + pvry * ny;
   const R fne = law.elastic(h);
   // A distant pair (h >= 0) has fne = 0 and no dashpot: its normal force is the attraction.
   const R fn_static = fne + law.attraction(h);

@@ -141,6 +141,8 @@ cohdem_add_test(test_contact_param_table SOURCES test_contact_param_table.cpp LI
 target_compile_definitions(test_contact_param_table PRIVATE COHDEM_CONTACT_GOLDEN="${COHDEM_CONTACT_GOLDEN_FILE}")
 cohdem_add_test(test_stability_estimate SOURCES test_stability_estimate.cpp LIBS cohdem_scene)
 cohdem_add_test(test_run_failures SOURCES test_run_failures.cpp LIBS cohdem_protocol)
+# The sheared cell: stress and mixed control of sigma_12, re-mapping, mirror symmetry, C66.
+cohdem_add_test(test_sheared_cell SOURCES test_sheared_cell.cpp LIBS cohdem_protocol cohdem_elastic)
 add_test(NAME scenes_validate COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenes_validate.sh $<TARGET_FILE:cohdem>
          ${PROJECT_SOURCE_DIR})
 set_tests_properties(scenes_validate PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")

@@ -176,6 +176,33 @@ TEST(Structure, CoordinationRattlersAndX22OnAHandBuiltState) {
   EXPECT_DOUBLE_EQ(analyze_state(ring, nullptr, s).x22, 1.0);
 }
 
+// Three disks in a row along x (contacts at 0 degrees) and a pair at 45 degrees, with known
+// forces: the fabric and the anisotropies of the Fourier forms (host/state/fabric.hpp).
+TEST(Structure, FabricOfHandBuiltContacts) {
+  const double c = std::sqrt(0.5) * 0.99;
+  SystemState st = disks_at(20.0, {{2, 2, 1}, {2.99, 2, 1}, {3.98, 2, 1}, {10, 10, 1}, {10 + c, 10 + c, 1}});
+  add_pair(st, 0, 1, 2.0);
+  add_pair(st, 1, 2, 2.0);
+  add_pair(st, 3, 4, 2.0);
+  st.contacts.tangential_force[2] = 0.5;
+  const Fabric f = fabric_of(st);
+  EXPECT_EQ(f.contacts, 3);
+  // <n n> over n = (1, 0), (1, 0), (1, 1)/sqrt 2.
+  EXPECT_NEAR(f.f11, (2 + 0.5) / 3, 1e-12);
+  EXPECT_NEAR(f.f22, 0.5 / 3, 1e-12);
+  EXPECT_NEAR(f.f12, 0.5 / 3, 1e-12);
+  EXPECT_NEAR(f.a_c, 2 * std::hypot(f.f11 - f.f22, 2 * f.f12), 1e-12);
+  EXPECT_NEAR(f.theta_c, 0.5 * std::atan2(2 * f.f12, f.f11 - f.f22), 1e-12);
+  // Equal normal forces: their tensor is the fabric's, no anisotropy of their own.
+  EXPECT_NEAR(f.a_n, 0.0, 1e-12);
+  // One tangential force 0.5 at 45 degrees, over <F_N> = 2 and 3 contacts: t n symmetrized there
+  // is [[-1/2, 0], [0, 1/2]], so the deviator is 0.5 / 6 times it and a_t = 2 * 0.5 / 6.
+  EXPECT_NEAR(f.a_t, 2 * 0.5 / 6, 1e-12);
+  // Distant pairs are not contacts.
+  add_pair(st, 0, 3, -1.0, kDistant);
+  EXPECT_EQ(fabric_of(st).contacts, 3);
+}
+
 TEST(Structure, ContactChangesBetweenTwoStates) {
   SystemState before = disks_at(10, {{{1, 1, 1}}, {{2, 1, 1}}, {{3, 1, 1}}, {{4, 1, 1}}});
   SystemState after = before;

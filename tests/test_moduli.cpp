@@ -89,6 +89,13 @@ TEST(Moduli, TriangularLatticeRespondsAffinely) {
   EXPECT_NEAR(r.bulk / b, 1.0, 1e-8);
   EXPECT_NEAR(r.shear / g, 1.0, 1e-8);
   EXPECT_NEAR(r.c11 / r.c22, 1.0, 1e-8);
+  // The full tensor of an isotropic medium: C11 = C22 = B + G, C12 = B - G, C66 = G, no coupling
+  // of shear and normal strains.
+  EXPECT_NEAR(r.c11 / (b + g), 1.0, 1e-8);
+  EXPECT_NEAR(r.c12 / (b - g), 1.0, 1e-8);
+  EXPECT_NEAR(r.c66 / g, 1.0, 1e-8);
+  EXPECT_NEAR(r.c16 / b, 0.0, 1e-8);
+  EXPECT_NEAR(r.c26 / b, 0.0, 1e-8);
   // An affine response loads every bond alike: each carries 1/192 of the energy.
   EXPECT_NEAR(r.energy_fraction_95, std::ceil(0.95 * 192) / 192, 1e-12);
 }
@@ -202,10 +209,11 @@ TEST(Moduli, ContactsAtTheirThresholdAreListedAndTheModuliFlagged) {
 
 // --- finite differences through the engine's contact kernel --------------------------------
 
-// Generalized force increments (per active disk: force x, y, torque; then sum_c dF_c^a r0_c^a)
+// Generalized force increments (per active disk: force x, y, torque; then sum_c dF_c^a r0_c^a on
+// the normal strains and sum_c (dF_c^x r0_c^y + dF_c^y r0_c^x) / 2 on the shear)
 // that the contact kernel computes when the disks move by U (displacements and rotations, dt = 1)
-// and the cell strains by U's last two entries, minus the rotation of the static tangential
-// forces (a geometric term the symmetric matrix leaves out).
+// and the cell's normal strains by U's strain entries (its shear entry zero), minus the rotation of the static
+// tangential forces (a geometric term the symmetric matrix leaves out).
 Eigen::VectorXd kernel_increments(const SystemState& st, const ElasticNetwork& net, ContactParams p,
                                   const Eigen::VectorXd& u) {
   p.mu = 1e6;  // nothing slides or rolls: the increments are elastic, like the matrix
@@ -269,6 +277,7 @@ Eigen::VectorXd kernel_increments(const SystemState& st, const ElasticNetwork& n
     g(dof_of(aj, 2)) += after.tj(q) - before.tj(q);
     g(strain_dof(net, 0)) += dfx * b.rx;
     g(strain_dof(net, 1)) += dfy * b.ry;
+    g(strain_dof(net, 2)) += 0.5 * (dfx * b.ry + dfy * b.rx);  // the symmetric shear's generalized force
   }
   return g;
 }
@@ -280,6 +289,10 @@ double mismatch(const SystemState& st, const ContactParams& p, double scale, std
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   Eigen::VectorXd u(dof_count(net));
   for (int k = 0; k < u.size(); ++k) u(k) = scale * uniform(rng);
+  // The kernel's cell shears along x only (an upper-triangular h), a symmetric shear strain plus a
+  // rotation; the shear column is checked through the engine's relaxations instead
+  // (test_sheared_cell.cpp).
+  u(strain_dof(net, 2)) = 0.0;
   StiffnessOptions o;
   o.geometric = true;
   o.pin_translations = false;

@@ -51,7 +51,30 @@ void expect_rows_consistent(const Contacts& c) {
 
 struct CellCase {
   double lx, ly, range, skin;
+  double tilt = 0.0;  // h_12 of a sheared cell
 };
+
+// Pairs i < j whose gap is below `cutoff` at their nearest image, searched over the 9 images
+// r + m h_1 + n h_2, |m|, |n| <= 3, with real coordinates (independent of the reduced-coordinate
+// wrap; enough images for a tilt up to twice L1).
+std::vector<std::pair<int, int>> pairs_by_images(const Particles& particles, const PeriodicCell& cell, double cutoff) {
+  const ParticleSnapshot p = copy_to_host(particles);
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < p.size(); ++i) {
+    for (int j = i + 1; j < p.size(); ++j) {
+      const double dsx = p.sx[j] - p.sx[i], dsy = p.sy[j] - p.sy[i];
+      double best = INFINITY;
+      for (int m = -3; m <= 3; ++m) {
+        for (int n = -3; n <= 3; ++n) {
+          const double rx = cell.length[0] * (dsx + m) + cell.tilt * (dsy + n), ry = cell.length[1] * (dsy + n);
+          best = std::min(best, std::hypot(rx, ry));
+        }
+      }
+      if (best - 0.5 * (p.diameter[i] + p.diameter[j]) < cutoff) out.emplace_back(i, j);
+    }
+  }
+  return out;
+}
 
 class NeighborVsBruteForce : public ::testing::TestWithParam<CellCase> {};
 
@@ -60,6 +83,7 @@ TEST_P(NeighborVsBruteForce, SamePairsSorted) {
   PeriodicCell cell;
   cell.length[0] = cc.lx;
   cell.length[1] = cc.ly;
+  cell.tilt = cc.tilt;
   const int n = int(0.7 * cc.lx * cc.ly / (M_PI * 0.6 * 0.6 / 4.0) * 0.6);
   DemCore core(ContactParams{}, NeighborSettings{cc.range, cc.skin, 1.0});
   place(core, random_disks(n, cc.lx, cc.ly, 7), cell);
@@ -69,12 +93,17 @@ TEST_P(NeighborVsBruteForce, SamePairsSorted) {
   build_pairs_brute_force(core.particles(), cell, cc.range + cc.skin, slow);
   EXPECT_GT(slow.size(), 0);
   EXPECT_EQ(pairs_of(fast), pairs_of(slow));
+  EXPECT_EQ(pairs_of(fast), pairs_by_images(core.particles(), cell, cc.range + cc.skin));
   expect_rows_consistent(fast);
 }
 
 INSTANTIATE_TEST_SUITE_P(Cells, NeighborVsBruteForce,
                          ::testing::Values(CellCase{20.0, 20.0, 0.001, 0.1}, CellCase{31.0, 13.0, 0.0, 0.2},
-                                           CellCase{2.5, 40.0, 0.001, 0.1}, CellCase{4.5, 4.5, 0.0, 0.5}));
+                                           CellCase{2.5, 40.0, 0.001, 0.1}, CellCase{4.5, 4.5, 0.0, 0.5},
+                                           // sheared: the re-mapping's limit, the opposite sign, a
+                                           // skewed cell whose widths are near twice the cutoff
+                                           CellCase{20.0, 20.0, 0.001, 0.1, 10.0}, CellCase{31.0, 13.0, 0.0, 0.2, -9.0},
+                                           CellCase{6.0, 18.0, 0.001, 0.1, 12.0}));
 
 TEST(NeighborList, CellTooSmallIsRefused) {
   DemCore core(ContactParams{}, NeighborSettings{});

@@ -77,9 +77,8 @@ P_star = 1.0
 // with the mass going to zero, the new rates are those at which the linearised stress is P,
 // A (sigma - P) = W (e' - e_measured), and with W = 0 the kick is the explicit one.
 TEST(CellControl, MasslessKickBalancesTheLinearisedStress) {
-  CellControlSettings settings;
-  settings.mode = CellControlSettings::Mode::stress;
-  settings.pressure = 0.01;
+  CellControlSettings settings = CellControlSettings::isotropic(0.01);
+  const double pressure = 0.01;
   settings.mass = 1e-18;
   settings.max_strain_rate = 1e3;  // out of the way
   const double stress[2][2] = {{0.004, 0.0}, {0.0, 0.007}};
@@ -87,8 +86,8 @@ TEST(CellControl, MasslessKickBalancesTheLinearisedStress) {
   const double w[2][2] = {{30.0, 4.0}, {4.0, 20.0}};
   for (int a = 0; a < 2; ++a)
     for (int b = 0; b < 2; ++b) response.viscous[a][b] = w[a][b];
-  response.strain_rate[0] = -0.02;
-  response.strain_rate[1] = -0.01;
+  response.rate[0] = -0.02;
+  response.rate[1] = -0.01;
   CellState cell;
   cell.length[0] = 10.0;
   cell.length[1] = 12.0;
@@ -97,8 +96,8 @@ TEST(CellControl, MasslessKickBalancesTheLinearisedStress) {
   CellControl(settings).end_step(cell, stress, response, 1e-4);
   const double area = 120.0, e[2] = {cell.rate[0] / 10.0, cell.rate[1] / 12.0};
   for (int a = 0; a < 2; ++a) {
-    const double balance = area * (stress[a][a] - settings.pressure) -
-                           (w[a][0] * (e[0] - response.strain_rate[0]) + w[a][1] * (e[1] - response.strain_rate[1]));
+    const double balance =
+        area * (stress[a][a] - pressure) - (w[a][0] * (e[0] - response.rate[0]) + w[a][1] * (e[1] - response.rate[1]));
     EXPECT_NEAR(balance, 0.0, 1e-9) << "axis " << a;
   }
   // No contacts: the explicit half-kick M dr = (dt / 2) (A / L)(sigma - P).

@@ -32,7 +32,14 @@ void write_state_analysis(const Io& io, hid_t state, const StateAnalysis& a, con
                                                     {"xi", a.density.fit.xi},
                                                     {"xi_error", a.density.fit.xi_error},
                                                     {"xi_pores", a.density.pores.xi_prime},
-                                                    {"I_fit_prefactor", a.density.fit.prefactor}};
+                                                    {"I_fit_prefactor", a.density.fit.prefactor},
+                                                    {"q_over_p", a.q_over_p},
+                                                    {"a_c", a.fabric.a_c},
+                                                    {"a_n", a.fabric.a_n},
+                                                    {"a_t", a.fabric.a_t},
+                                                    {"theta_c", a.fabric.theta_c},
+                                                    {"theta_n", a.fabric.theta_n},
+                                                    {"theta_t", a.fabric.theta_t}};
   for (const auto& [name, value] : scalars) write_attr(io, g, name, &value);
   const std::pair<const char*, int> counts[] = {
       {"distant", a.summary.distant},       {"rattlers", a.rattlers},
@@ -43,6 +50,8 @@ void write_state_analysis(const Io& io, hid_t state, const StateAnalysis& a, con
   write_attr(io, g, "pressure_name", pressure_name);
   const double range[2] = {a.density.fit.k_lo, a.density.fit.k_hi};
   write_attr(io, g, "k_fit_range", range, {2});
+  const double fabric[3] = {a.fabric.f11, a.fabric.f22, a.fabric.f12};
+  write_attr(io, g, "fabric", fabric, {3});
   write_array(io, g, "fn_edges", a.fn.edges);
   write_array(io, g, "fn_counts", a.fn.density);
   write_array(io, g, "fn_over_p_edges", a.fn_over_p.edges);

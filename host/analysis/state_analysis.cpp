@@ -78,6 +78,10 @@ StateAnalysis analyze_state(const SystemState& st, const SystemState* previous, 
   r.fn = histogram(in_f0, s.histogram_bins);
   r.fn_over_p = histogram(over_p, s.histogram_bins);
   if (previous) r.changes = contact_changes(previous->contacts, c);
+  r.fabric = fabric_of(st);
+  const double mean = 0.5 * (st.stress[0][0] + st.stress[1][1]);
+  const double shear = 0.5 * (st.stress[0][1] + st.stress[1][0]);
+  r.q_over_p = mean != 0 ? std::hypot(0.5 * (st.stress[0][0] - st.stress[1][1]), shear) / mean : NAN;
   r.density = density_correlation(st, s.mesh);
   return r;
 }

@@ -1,10 +1,11 @@
 #pragma once
 // Measurements of one equilibrium state (MODEL.md section 7, structure and forces): coordination
 // split by the sign of the normal force, distant pairs, x22, rattlers, force distributions, the
-// mean force against its prediction, and the contact changes from the previous state.
+// mean force against its prediction, the contact changes from the previous state, and the fabric.
 #include <vector>
 
 #include "host/analysis/density_field.hpp"
+#include "host/state/fabric.hpp"
 #include "host/state/state_record.hpp"
 #include "host/state/system_state.hpp"
 
@@ -35,6 +36,8 @@ struct StateAnalysis {
   Histogram fn_over_p;                        // F_N / (P a), i.e. F_N / P* in units of F0
   ContactChanges changes;
   DensityCorrelation density;
+  Fabric fabric;        // contact orientations and force anisotropies (host/state/fabric.hpp)
+  double q_over_p = 0;  // the deviatoric stress ratio of the state's stress, sqrt((s11 - s22)^2 / 4 + s12^2) / p
 };
 
 struct AnalysisSettings {

@@ -1,34 +1,50 @@
 #pragma once
-// Motion of the periodic cell: fixed, at a prescribed strain rate, or stress-controlled by a
-// Parrinello-Rahman-type equation  M d2L_a/dt2 = (A / L_a)(sigma_a - P) - M c dL_a/dt,
-// with the strain-rate cap |dL_a/dt| / L_a <= eps_dot_max (MODEL.md section 4).
+// Motion of the periodic cell h = [[L1, tilt], [0, L2]] (kernels/periodic_cell.hpp). Each of its
+// three components c = 11, 22, 12 is driven on its own (a mask, as YADE's stressMask): either
+// at a prescribed rate, or stress-controlled by a Parrinello-Rahman-type equation
+//   M l_c^2 d e_c / dt = A (sigma_c - sigma_imposed,c) - M c l_c^2 e_c,
+// in the rates e = (dL1/dt / L1, dL2/dt / L2, shear = (dh/dt h^-1)_12) with l = (L1, L2, L2),
+// and the strain-rate cap |e_c| <= eps_dot_max (MODEL.md section 4). The isotropic program
+// imposes sigma_11 = sigma_22 = P with the shear held at rate 0: its cell stays rectangular.
 //
-// The stress answers a change of the strain rates at once through the normal dashpots of the
-// contacts (an affine compression rate is a closing rate of every contact), with a coefficient
-// that dwarfs a light cell's mass: integrated explicitly, a cell lighter than about
-// alpha_N r^2 dt / A per contact diverges. The kicks therefore take that part of the stress at
-// the new strain rates (a 2x2 linear solve per half-kick, docs/NUMERICS.md "Stress control"),
+// The stress answers a change of the rates at once through the normal dashpots of the contacts
+// (an affine rate is a closing rate of every contact), with a coefficient that dwarfs a light
+// cell's mass: integrated explicitly, a cell lighter than about alpha_N r^2 dt / A per contact
+// diverges. The kicks therefore take that part of the stress at the new rates (a linear solve
+// over the stress-controlled components per half-kick, docs/NUMERICS.md "Stress control"),
 // which is stable for any mass and has the massless cell as its limit.
 #include "host/state/system_state.hpp"
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
 
+// The cell's controlled components, in Voigt order.
+enum CellComponent { kCell11, kCell22, kCell12, kCellComponents };
+
 struct CellControlSettings {
-  enum class Mode { fixed, strain_rate, stress };
-  Mode mode = Mode::fixed;
-  double pressure = 0.0;               // imposed P (stress mode)
-  double mass = 1.0;                   // M, conjugate to the lengths
-  double damping = 0.0;                // c, rate of the optional viscous term
-  double max_strain_rate = 1e300;      // eps_dot_max
-  double strain_rate[2] = {0.0, 0.0};  // prescribed rates (strain_rate mode)
+  enum class Control { rate, stress };
+  Control control[kCellComponents] = {Control::rate, Control::rate, Control::rate};
+  double stress[kCellComponents] = {0.0, 0.0, 0.0};  // imposed sigma_c, where stress-controlled
+  double rate[kCellComponents] = {0.0, 0.0, 0.0};    // prescribed e_c, where rate-controlled
+  double mass = 1.0;                                 // M
+  double damping = 0.0;                              // c, rate of the optional viscous term
+  double max_strain_rate = 1e300;                    // eps_dot_max
+
+  // A cell at rest (every component at rate 0).
+  static CellControlSettings fixed() { return {}; }
+  // sigma_11 = sigma_22 = P, no shear: the isotropic program's control.
+  static CellControlSettings isotropic(double pressure);
+  bool stress_controlled(int c) const { return control[c] == Control::stress; }
+  // True with `pressure` set when the normal components are both imposed at one stress and the
+  // shear is held: the isotropic control.
+  bool isotropic_pressure(double& pressure) const;
 };
 
-// How the stress of the last force evaluation depends on the strain rates it was taken with:
-// A sigma_aa = virial_aa, d virial_aa / d eps_dot_b = -viscous[a][b] (StepTotals::viscous).
+// How the stress of the last force evaluation depends on the rates it was taken with:
+// A sigma_c = virial_c, d virial_c / d e_d = -viscous[c][d] (StepTotals::viscous).
 struct StressResponse {
-  double viscous[2][2] = {{0, 0}, {0, 0}};
-  double strain_rate[2] = {0, 0};  // the strain rates of that evaluation
+  double viscous[kCellComponents][kCellComponents] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  double rate[kCellComponents] = {0, 0, 0};  // the rates of that evaluation
 };
 
 class CellControl {
@@ -37,7 +53,7 @@ class CellControl {
   const CellControlSettings& settings() const { return settings_; }
 
   // First half of the step: half-kick of the rates with the stress at t, then the cell at
-  // mid-step (lengths and strain rates) and at the end of the step.
+  // mid-step (shape and rates) and at the end of the step.
   void begin_step(CellState& cell, const double stress[2][2], const StressResponse& response, double dt,
                   PeriodicCell& mid, PeriodicCell& after) const;
   // Second half-kick, with the stress at t + dt.
@@ -45,11 +61,13 @@ class CellControl {
 
  private:
   void half_kick(CellState& cell, const double stress[2][2], const StressResponse& response, double dt) const;
-  void stress_kick(CellState& cell, const double stress[2][2], const StressResponse& response, double dt) const;
   CellControlSettings settings_;
 };
 
-// The cell as the kernels see it (lengths, strain rates) from its state.
+// The cell as the kernels see it (shape, rates) from its state.
 PeriodicCell periodic_cell_of(const CellState& cell);
+// The rates e_c of a cell state, and the stress component sigma_c (the symmetric part for 12).
+double cell_rate(const CellState& cell, int component);
+double stress_component(const double stress[2][2], int component);
 
 }  // namespace cohdem

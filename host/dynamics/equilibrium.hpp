@@ -2,6 +2,7 @@
 // The equilibrium criterion of MODEL.md section 5 as one object with explicit tolerances.
 #include <string>
 
+#include "host/dynamics/cell_control.hpp"
 #include "host/scene/scene.hpp"
 #include "kernels/dem_core.hpp"
 
@@ -22,6 +23,9 @@ class EquilibriumCriterion {
   // Tolerances in units of the force scale F1 (Scene::force_scale) and the diameter a. Without
   // stress control (fixed cell) the stress criterion is not applied.
   EquilibriumCriterion(const EquilibriumSpec& tolerances, double f1, double pressure, double a, bool stress_controlled);
+  // A general stress path: the stress criterion over the components the cell control imposes
+  // (sigma_11, sigma_22, the symmetric sigma_12), each against its imposed value.
+  EquilibriumCriterion(const EquilibriumSpec& tolerances, double f1, const CellControlSettings& control, double a);
 
   // `totals` of the last step (kinetic energies), `balance` at the same configuration, `area` of
   // the cell (the stress of the static forces is balance.virial / area).
@@ -33,8 +37,11 @@ class EquilibriumCriterion {
   double kinetic_tolerance() const { return kinetic_tol_; }
 
  private:
-  double pressure_;
-  bool stress_controlled_;
+  // The components whose error is measured, their targets, and whether the stress criterion
+  // applies: a fixed cell's error against P is measured for the record, not required.
+  bool measured_[kCellComponents] = {false, false, false};
+  double target_[kCellComponents] = {0, 0, 0};
+  bool stress_applies_ = false;
   double force_tol_, moment_tol_, stress_tol_, kinetic_tol_;
 };
 

@@ -28,9 +28,7 @@ EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool str
 }
 
 CellControlSettings stress_control_for(const Scene& scene, double pressure, const ParticleSnapshot& grains) {
-  CellControlSettings s;
-  s.mode = CellControlSettings::Mode::stress;
-  s.pressure = pressure;
+  CellControlSettings s = CellControlSettings::isotropic(pressure);
   Scene at_p = scene;
   at_p.program.pressure = pressure;
   const double t0 = at_p.inertial_time();
@@ -74,13 +72,14 @@ Simulation::Simulation(const Scene& scene, const SystemState& state, bool has_fo
 
 void Simulation::set_cell_control(const CellControlSettings& settings) {
   control_ = CellControl(settings);
-  if (settings.mode == CellControlSettings::Mode::stress) pressure_ = settings.pressure;
+  double p = 0.0;
+  if (settings.isotropic_pressure(p)) pressure_ = p;
 }
 
 void Simulation::set_response(const PeriodicCell& evaluated) {
-  for (int a = 0; a < 2; ++a) {
-    response_.strain_rate[a] = evaluated.strain_rate[a];
-    for (int b = 0; b < 2; ++b) response_.viscous[a][b] = totals_.viscous[a][b];
+  for (int c = 0; c < kCellComponents; ++c) {
+    response_.rate[c] = c == kCell12 ? evaluated.shear_rate : evaluated.strain_rate[c];
+    for (int d = 0; d < kCellComponents; ++d) response_.viscous[c][d] = totals_.viscous[c][d];
   }
 }
 
@@ -112,10 +111,24 @@ void Simulation::end_step(const StepTotals& totals) {
   update_stress();
   set_response(last_mid_);  // the pair forces took the mid-step strain rates
   control_.end_step(cell_, stress_, response_, dt_);
+  remap_if_tilted();
   ++step_;
   time_ += dt_;
   check_finite_step(step_, totals_, cell_, stress_, core_.particles());  // before anything is recorded
   if (step_ % timeseries_every_ == 0) record_row();
+}
+
+// A tilt past half a length re-maps the cell to the equivalent one of tilt - k L1 (LAMMPS's
+// triclinic flip): the same lattice of images, so every disk keeps its place and every pair its
+// nearest image, contact and history (DemCore::shift_images); only the reduced coordinates and
+// the neighbor grid change. The cell's widths then stay above sqrt(3)/2 of its lengths'.
+void Simulation::remap_if_tilted() {
+  const double l1 = cell_.length[0];
+  if (!(std::abs(cell_.tilt) > remap_fraction_ * l1)) return;
+  const int k = int(std::lround(cell_.tilt / l1));
+  cell_.tilt -= k * l1;
+  core_.shift_images(k);
+  ++remaps_;
 }
 
 void Simulation::record_row() {

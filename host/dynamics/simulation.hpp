@@ -24,7 +24,8 @@ struct RelaxResult {
 
 // Called every `progress_seconds` of wall time during a relaxation.
 struct Progress {
-  double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall, budget_wall;  // budget_wall: seconds to the end of the budget at this pace
+  double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall,
+      budget_wall;  // budget_wall: seconds to the end of the budget at this pace
 };
 
 class Lockstep;
@@ -76,6 +77,11 @@ class Simulation {
   double coordination() const;  // z = 2 N_c / N over interacting pairs
   int size() const { return core_.particles().size(); }
   const CellState& cell() const { return cell_; }
+  int remaps() const { return remaps_; }  // tilt re-mappings so far (remap_if_tilted)
+  // The tilt, as a fraction of L1, past which the cell is re-mapped (0.5, the least skewed
+  // cell). Larger values keep a more skewed cell, valid while its widths exceed twice the
+  // neighbor cutoff: the tests compare both.
+  void set_remap_tilt(double fraction) { remap_fraction_ = fraction; }
 
   // Time-series rows recorded every `timeseries_every` steps since the last take.
   std::vector<TimeSeriesRow> take_timeseries();
@@ -86,6 +92,7 @@ class Simulation {
   void update_stress();
   void set_response(const PeriodicCell& evaluated);  // after a force evaluation at these strain rates
   void record_row();
+  void remap_if_tilted();
 
   DemCore core_;
   Lockstep* lockstep_ = nullptr;
@@ -103,6 +110,8 @@ class Simulation {
   double time_ = 0.0, dt_ = 0.0, grain_area_ = 0.0;
   long long step_ = 0;
   int timeseries_every_ = 1000;
+  int remaps_ = 0;
+  double remap_fraction_ = 0.5;
   std::vector<TimeSeriesRow> rows_;
 };
 

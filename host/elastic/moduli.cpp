@@ -13,7 +13,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 std::string describe_dof(const ElasticNetwork& net, int column) {
-  if (column >= 3 * net.active_count) return "cell strain " + std::to_string(column - 3 * net.active_count + 1);
+  static const char* kStrain[] = {"cell strain 11", "cell strain 22", "cell shear strain 12"};
+  if (column >= 3 * net.active_count) return kStrain[column - 3 * net.active_count];
   const int active = column / 3;
   int disk = 0;
   while (net.active[disk] != active) ++disk;
@@ -67,31 +68,39 @@ ModuliResult compute_moduli(const ElasticNetwork& net, const ModuliOptions& opti
   }
   r.stable = true;
 
-  // Columns: dsigma_1 = 1, dsigma_2 = 1 (generalized forces A dsigma on the strains), and the
-  // pressure increment dP = 1 (generalized forces -A on both strains: a contraction).
+  // Columns: dsigma_1 = 1, dsigma_2 = 1, dsigma_6 = 1 (generalized forces A dsigma on the
+  // strains), and the pressure increment dP = 1 (generalized forces -A on both normal strains: a
+  // contraction).
   t0 = std::chrono::steady_clock::now();
-  const int e1 = strain_dof(net, 0), e2 = strain_dof(net, 1);
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(k.rows(), 3);
-  rhs(e1, 0) = net.area;
-  rhs(e2, 1) = net.area;
-  rhs(e1, 2) = rhs(e2, 2) = -net.area;
+  int strain[kStrainDofs];
+  for (int a = 0; a < kStrainDofs; ++a) strain[a] = strain_dof(net, a);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(k.rows(), kStrainDofs + 1);
+  for (int a = 0; a < kStrainDofs; ++a) rhs(strain[a], a) = net.area;
+  rhs(strain[0], kStrainDofs) = rhs(strain[1], kStrainDofs) = -net.area;
   const Eigen::MatrixXd u = solver.solve(rhs);
   r.solve_seconds = seconds_since(t0);
 
-  Eigen::Matrix2d s;
-  s << u(e1, 0), u(e1, 1), u(e2, 0), u(e2, 1);
+  Eigen::Matrix3d s;
+  for (int a = 0; a < kStrainDofs; ++a)
+    for (int b = 0; b < kStrainDofs; ++b) s(a, b) = u(strain[a], b);
   s = 0.5 * (s + s.transpose()).eval();  // symmetric to rounding
-  const Eigen::Matrix2d c = s.inverse();
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) r.compliance[a][b] = s(a, b);
+  const Eigen::Matrix3d c = s.inverse();
   r.c11 = c(0, 0);
   r.c22 = c(1, 1);
   r.c12 = c(0, 1);
+  r.c66 = c(2, 2);
+  r.c16 = c(0, 2);
+  r.c26 = c(1, 2);
+  const Eigen::Matrix2d held = c.block<2, 2>(0, 0).inverse();  // the compliance with the shear held
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) r.compliance[a][b] = held(a, b);
   // The mean of C11 and C22: a sample is isotropic only statistically.
   r.bulk = 0.5 * (0.5 * (r.c11 + r.c22) + r.c12);
   r.shear = 0.5 * (0.5 * (r.c11 + r.c22) - r.c12);
 
-  const Eigen::VectorXd pressure = u.col(2);
+  // The response to dP = 1 in the rectangular cell (its shear strain held): the free response
+  // plus the shear-stress column that brings gamma back to zero.
+  const Eigen::VectorXd pressure = u.col(kStrainDofs) - (u(strain[2], kStrainDofs) / u(strain[2], 2)) * u.col(2);
   for (const Bond& b : net.bonds) {
     const BondDeformation d = bond_deformation(net, b, pressure);
     double e =

@@ -1,8 +1,9 @@
 #pragma once
-// The stiffness matrix K of an elastic network, order 3 n + 2 for n active disks: per disk the
-// displacement (u_x, u_y) relative to the affine field and the rotation theta, then the two cell
-// strains (eps_1, eps_2) = dL_a / L_a. With r_ij -> diag(1 + eps) r_ij + u_j - u_i, each bond
-// deforms by (docs/NUMERICS.md, "Stiffness matrix")
+// The stiffness matrix K of an elastic network, order 3 n + 3 for n active disks: per disk the
+// displacement (u_x, u_y) relative to the affine field and the rotation theta, then the three
+// cell strains in Voigt order, eps = (eps_11, eps_22, gamma = 2 eps_12). With
+// r_ij -> (1 + E) r_ij + u_j - u_i, E = [[eps_11, gamma/2], [gamma/2, eps_22]], each bond deforms
+// by (docs/NUMERICS.md, "Stiffness matrix")
 //   normal      d_N = n . dr_ij,   tangential d_T = t . dr_ij - R_i theta_i - R_j theta_j,
 //   rolling     d_R = theta_i - theta_j,
 // and stores 1/2 (k_n d_N^2 + k_t d_T^2 + k_r d_R^2): K is the Hessian of that energy, so that
@@ -26,7 +27,8 @@ struct StiffnessOptions {
 // Degrees of freedom of an active disk and of the strains.
 inline int dof_of(int active_disk, int component) { return 3 * active_disk + component; }
 inline int strain_dof(const ElasticNetwork& net, int axis) { return 3 * net.active_count + axis; }
-inline int dof_count(const ElasticNetwork& net) { return 3 * net.active_count + 2; }
+constexpr int kStrainDofs = 3;  // eps_11, eps_22, gamma
+inline int dof_count(const ElasticNetwork& net) { return 3 * net.active_count + kStrainDofs; }
 
 // The deformation (d_N, d_T, d_R) of a bond under the displacement vector U.
 struct BondDeformation {

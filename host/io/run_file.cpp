@@ -101,6 +101,11 @@ void write_state(const Io& io, hid_t g, const StateRecord& r) {
   write_attr(io, g, "distant_pairs", &r.summary.distant);
   write_attr(io, g, "cell_length", s.cell.length, {2});
   write_attr(io, g, "cell_rate", s.cell.rate, {2});
+  // A sheared cell's tilt and shear rate; a rectangular cell's files stay as they were.
+  if (s.cell.tilt != 0.0 || s.cell.shear_rate != 0.0) {
+    const double shear[2] = {s.cell.tilt, s.cell.shear_rate};
+    write_attr(io, g, "cell_shear", shear, {2});
+  }
   write_attr(io, g, "stress", &s.stress[0][0], {2, 2});
   // Only relaxations measure them; other states carry none (never a NaN in the file).
   if (std::isfinite(r.measures.max_force))
@@ -300,6 +305,12 @@ void read_record_attributes(const Io& io, hid_t g, int index, StateRecord& r) {
   r.summary = {summary[0], summary[1], summary[2], summary[3], summary[4], read_attr<int>(io, g, "distant_pairs")};
   read_attr(io, g, "cell_length", s.cell.length, 2);
   read_attr(io, g, "cell_rate", s.cell.rate, 2);
+  if (H5Aexists(g, "cell_shear") > 0) {
+    double shear[2];
+    read_attr(io, g, "cell_shear", shear, 2);
+    s.cell.tilt = shear[0];
+    s.cell.shear_rate = shear[1];
+  }
   read_attr(io, g, "stress", &s.stress[0][0], 4);
   for (const auto& [name, field] : kMeasureFields)
     if (H5Aexists(g, name) > 0) r.measures.*field = read_attr<double>(io, g, name);

@@ -32,6 +32,11 @@ constexpr std::pair<const char*, Scalar> kScalars[] = {{"C11", &ModuliResult::c1
                                                        {"factorization_seconds", &ModuliResult::factorization_seconds},
                                                        {"solve_seconds", &ModuliResult::solve_seconds}};
 
+// The shear entries of the stiffness tensor: absent from files written before the cell could
+// shear, read as 0 there.
+constexpr std::pair<const char*, Scalar> kShearScalars[] = {
+    {"C66", &ModuliResult::c66}, {"C16", &ModuliResult::c16}, {"C26", &ModuliResult::c26}};
+
 using Flag = bool ModuliResult::*;
 constexpr std::pair<const char*, Flag> kFlags[] = {
     {"stable", &ModuliResult::stable}, {"elastic", &ModuliResult::elastic}, {"geometric", &ModuliResult::geometric}};
@@ -80,6 +85,7 @@ void run_file_detail::write_moduli_group(const Io& io, hid_t state, const Moduli
   if (H5Lexists(state, kGroup, H5P_DEFAULT) > 0) io.check(H5Ldelete(state, kGroup, H5P_DEFAULT), "replacing moduli");
   Handle g = create_group(io, state, kGroup);
   for (const auto& [name, member] : kScalars) write_attr(io, g, name, &(m.*member));
+  for (const auto& [name, member] : kShearScalars) write_attr(io, g, name, &(m.*member));
   for (const auto& [name, member] : kFlags) {
     const int value = m.*member;
     write_attr(io, g, name, &value);
@@ -118,6 +124,8 @@ ModuliResult RunFile::read_moduli(const std::string& path, int index) {
   Handle g = open_group(io, state, kGroup);
   ModuliResult m;
   for (const auto& [name, member] : kScalars) m.*member = read_attr<double>(io, g, name);
+  for (const auto& [name, member] : kShearScalars)
+    if (H5Aexists(g, name) > 0) m.*member = read_attr<double>(io, g, name);
   for (const auto& [name, member] : kFlags) m.*member = read_attr<int>(io, g, name) != 0;
   for (const auto& [name, member] : kCounts) m.*member = read_attr<int>(io, g, name);
   m.failed_dof = read_string_attr(io, g, "failed_dof");

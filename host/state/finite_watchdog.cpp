@@ -74,6 +74,8 @@ void check_finite_step(long long step, const StepTotals& t, const CellState& cel
                                                  {"cell length L2", cell.length[1]},
                                                  {"cell rate dL1/dt", cell.rate[0]},
                                                  {"cell rate dL2/dt", cell.rate[1]},
+                                                 {"cell tilt", cell.tilt},
+                                                 {"cell shear rate", cell.shear_rate},
                                                  {"stress sigma_11", stress[0][0]},
                                                  {"stress sigma_22", stress[1][1]}};
   for (const auto& [name, value] : read) {
@@ -101,6 +103,8 @@ std::string first_non_finite(const SystemState& s) {
                                                     {"cell_length[1]", s.cell.length[1]},
                                                     {"cell_rate[0]", s.cell.rate[0]},
                                                     {"cell_rate[1]", s.cell.rate[1]},
+                                                    {"cell_shear[0] (tilt)", s.cell.tilt},
+                                                    {"cell_shear[1] (shear rate)", s.cell.shear_rate},
                                                     {"stress[0][0]", s.stress[0][0]},
                                                     {"stress[0][1]", s.stress[0][1]},
                                                     {"stress[1][0]", s.stress[1][0]},

@@ -21,8 +21,13 @@ struct ModuliResult {
   std::vector<int> threshold_pairs;  // contact-list indices of the bonds at their threshold
   int bonds = 0, rattlers = 0, dofs = 0;
   // Moduli: C is the stiffness of the cell strains per unit area, the stress increment
-  // (compression positive) per unit contraction; the compliance S = C^-1.
+  // (compression positive) per unit contraction, in Voigt order (eps_11, eps_22, gamma =
+  // 2 eps_12): the full 2D tensor C11, C22, C12, C66, C16, C26. The compliance S is that of
+  // the rectangular cell, whose shear is held: the inverse of C's normal 2x2 block. Bulk and
+  // shear are the isotropic readings of that block, (C11 + C22)/4 +- C12/2; C66 is the shear
+  // modulus measured directly.
   double c11 = 0, c22 = 0, c12 = 0, bulk = 0, shear = 0;
+  double c66 = 0, c16 = 0, c26 = 0;
   double compliance[2][2] = {{0, 0}, {0, 0}};
   // Estimates of MODEL.md section 7.
   double bulk_voigt = 0, shear_voigt = 0, bulk_reuss = 0, z2 = 0;

@@ -7,9 +7,12 @@
 
 namespace cohdem {
 
+// The cell h = [[L1, tilt], [0, L2]] and its rates (kernels/periodic_cell.hpp).
 struct CellState {
   double length[2] = {1.0, 1.0};
   double rate[2] = {0.0, 0.0};  // dL_a/dt
+  double tilt = 0.0;            // h_12, within +-L1/2
+  double shear_rate = 0.0;      // (dh/dt h^-1)_12
 };
 
 struct SystemState {
