@@ -104,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(Cells, NeighborVsBruteForce,
                                            // skewed cell whose widths are near twice the cutoff
                                            CellCase{20.0, 20.0, 0.001, 0.1, 10.0}, CellCase{31.0, 13.0, 0.0, 0.2, -9.0},
                                            CellCase{6.0, 18.0, 0.001, 0.1, 12.0},
-                                           CellCase{8.0, 8.0, 0.001, 0.1, 8.0}));
+                                           CellCase{8.0, 4.0, 0.001, 0.1, 8.0}));
 
 TEST(NeighborList, CellTooSmallIsRefused) {
   DemCore core(ContactParams{}, NeighborSettings{});
