@@ -8,7 +8,7 @@ KickAndDriftKernel kick_and_drift_kernel(const Particles& particles, double dt, 
                                          const PeriodicCell& after, Vec2View s_ref, double lambda,
                                          PartialsView partials) {
   KickAndDriftKernel k;
-  k.set_step(particles, dt, lambda);
+  k.set_step(particles, dt, lambda, mid);
   k.mid = mid;
   k.after = after;
   k.s = particles.reduced_position();
@@ -22,7 +22,7 @@ KickAndDriftKernel kick_and_drift_kernel(const Particles& particles, double dt, 
 GatherAndKickKernel gather_and_kick_kernel(const Particles& particles, const Contacts& contacts, double dt,
                                            const PeriodicCell& mid, double lambda, PartialsView partials) {
   GatherAndKickKernel k;
-  k.set_step(particles, dt, lambda);
+  k.set_step(particles, dt, lambda, mid);
   k.mid = mid;
   k.fp = contacts.pair_force();
   k.rp = contacts.separation();

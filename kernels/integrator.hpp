@@ -31,23 +31,32 @@ KOKKOS_INLINE_FUNCTION double kick_force(double f, double v, double lambda) {
 // kick per chunk: samples of one batch may differ in it.
 
 // What both kicks share: the step, the damping and the disks' motion and loads they read; and
-// the choice, per chunk, of the damped or undamped body (`Kernel::run<Damped>`).
+// the choice, per chunk, of the damped or undamped body and of the sheared or rectangular cell's
+// (`Kernel::run<Damped, Sheared>`): a rectangular cell runs the code it always ran, neither
+// paying for the shear's terms nor rounding otherwise.
 template <class Kernel>
 struct KickKernel {
   int n = 0;
   double dt = 0.0, lambda = 0.0;
-  bool damped = false;
+  bool damped = false, sheared = false;
   Vec2View v, f;
   ScalarView omega, torque, m, inertia;
 
-  void set_step(const Particles& particles, double step, double local_damping);
+  void set_step(const Particles& particles, double step, double local_damping, const PeriodicCell& mid);
 
   KOKKOS_INLINE_FUNCTION void operator()(int chunk) const {
     const Kernel& k = static_cast<const Kernel&>(*this);
-    if (damped)
-      k.template run<true>(chunk);
-    else
-      k.template run<false>(chunk);
+    if (damped) {
+      if (sheared)
+        k.template run<true, true>(chunk);
+      else
+        k.template run<true, false>(chunk);
+    } else {
+      if (sheared)
+        k.template run<false, true>(chunk);
+      else
+        k.template run<false, false>(chunk);
+    }
   }
 };
 
@@ -62,7 +71,7 @@ struct KickAndDriftKernel : KickKernel<KickAndDriftKernel> {
   KinematicsView kin;
   PartialsView partials;
 
-  template <bool Damped>
+  template <bool Damped, bool Sheared>
   KOKKOS_INLINE_FUNCTION void run(int chunk) const;
 };
 
@@ -78,16 +87,18 @@ struct GatherAndKickKernel : KickKernel<GatherAndKickKernel> {
   StateView state;
   PartialsView partials;
 
-  template <bool Damped>
+  template <bool Damped, bool Sheared>
   KOKKOS_INLINE_FUNCTION void run(int chunk) const;
 };
 
 template <class Kernel>
-void KickKernel<Kernel>::set_step(const Particles& particles, double step, double local_damping) {
+void KickKernel<Kernel>::set_step(const Particles& particles, double step, double local_damping,
+                                  const PeriodicCell& mid) {
   n = particles.size();
   dt = step;
   lambda = local_damping;
   damped = local_damping > 0.0;
+  sheared = mid.tilt != 0.0 || mid.shear_rate != 0.0;
   v = particles.velocity();
   f = particles.force();
   omega = particles.angular_velocity();

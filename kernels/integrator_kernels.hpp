@@ -12,46 +12,63 @@ KOKKOS_INLINE_FUNCTION double relative_acceleration(const PeriodicCell& cell, in
                    : force_over_m - cell.strain_rate[1] * vy;
 }
 
-template <bool Damped>
+template <bool Damped, bool Sheared>
 KOKKOS_INLINE_FUNCTION void KickAndDriftKernel::run(int chunk) const {
   using C = KinematicsColumn;
   const double half = 0.5 * dt;
   const double dt_over_l[2] = {dt / mid.length[0], dt / mid.length[1]};
   // ds = h^-1 v dt: in a sheared cell the y velocity moves the reduced x too.
-  const double tilt_drift = -mid.tilt / mid.length[1] * dt_over_l[0];
+  const double tilt_drift = Sheared ? -mid.tilt / mid.length[1] * dt_over_l[0] : 0.0;
   double max_d2 = 0.0;
   const int stop = dm::min(n, (chunk + 1) * kChunk);
   for (int k = chunk * kChunk; k < stop; ++k) {
     const double inv_m = 1.0 / m(k);
-    const double v0[2] = {v(k, 0), v(k, 1)};
-    double vh[2], acc[2];
-    for (int a = 0; a < 2; ++a) {
-      acc[a] = relative_acceleration(mid, a, kick_force<Damped>(f(k, a), v0[a], lambda) * inv_m, v0[0], v0[1]);
-      vh[a] = v0[a] + half * acc[a];
-    }
-    for (int a = 0; a < 2; ++a) {
-      v(k, a) = vh[a];
-      // The tilt term is added last, so that a rectangular cell rounds as it always has.
-      double moved = s(k, a) + vh[a] * dt_over_l[a];
-      if (a == 0) moved += vh[1] * tilt_drift;
-      const double sa = fold_reduced(moved);
-      s(k, a) = sa;
-      kin(k, C::kSx + a) = sa;
-      kin(k, C::kVx + a) = vh[a];
-      kin(k, C::kPredictedVx + a) = vh[a] + half * acc[a];
+    if constexpr (!Sheared) {
+      for (int a = 0; a < 2; ++a) {
+        const double acc = kick_force<Damped>(f(k, a), v(k, a), lambda) * inv_m - mid.strain_rate[a] * v(k, a);
+        const double vh = v(k, a) + half * acc;
+        v(k, a) = vh;
+        const double sa = fold_reduced(s(k, a) + vh * dt_over_l[a]);
+        s(k, a) = sa;
+        kin(k, C::kSx + a) = sa;
+        kin(k, C::kVx + a) = vh;
+        kin(k, C::kPredictedVx + a) = vh + half * acc;
+      }
+    } else {
+      const double v0[2] = {v(k, 0), v(k, 1)};
+      double vh[2], acc[2];
+      for (int a = 0; a < 2; ++a) {
+        acc[a] = relative_acceleration(mid, a, kick_force<Damped>(f(k, a), v0[a], lambda) * inv_m, v0[0], v0[1]);
+        vh[a] = v0[a] + half * acc[a];
+      }
+      for (int a = 0; a < 2; ++a) {
+        v(k, a) = vh[a];
+        double moved = s(k, a) + vh[a] * dt_over_l[a];
+        if (a == 0) moved += vh[1] * tilt_drift;
+        const double sa = fold_reduced(moved);
+        s(k, a) = sa;
+        kin(k, C::kSx + a) = sa;
+        kin(k, C::kVx + a) = vh[a];
+        kin(k, C::kPredictedVx + a) = vh[a] + half * acc[a];
+      }
     }
     const double wh = omega(k) + half * kick_force<Damped>(torque(k), omega(k), lambda) / inertia(k);
     omega(k) = wh;
     theta(k) += dt * wh;
     kin(k, C::kOmega) = wh;
     double dx, dy;
-    after.real_of_reduced(s(k, 0) - s_ref(k, 0), s(k, 1) - s_ref(k, 1), dx, dy);
+    if constexpr (Sheared) {
+      after.real_of_reduced(s(k, 0) - s_ref(k, 0), s(k, 1) - s_ref(k, 1), dx, dy);
+    } else {
+      dx = after.length[0] * PeriodicCell::wrap_reduced(s(k, 0) - s_ref(k, 0));
+      dy = after.length[1] * PeriodicCell::wrap_reduced(s(k, 1) - s_ref(k, 1));
+    }
     max_d2 = dm::max(max_d2, dx * dx + dy * dy);
   }
   partials(chunk, kMaxDisplacement2) = max_d2;
 }
 
-template <bool Damped>
+template <bool Damped, bool Sheared>
 KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
   const double half = 0.5 * dt;
   double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0, px = 0.0, py = 0.0, mass = 0.0;
@@ -92,12 +109,10 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
     f(k, 1) = fy;
     torque(k) = t;
     const double inv_m = 1.0 / m(k);
-    // The kick of relative_acceleration, its shear term subtracted on its own: written as one
-    // sum, the compiler fused the rectangular cell's terms differently and its states moved by
-    // rounding.
+    // The kick of relative_acceleration, the shear term subtracted on its own.
     const double v0x = v(k, 0), v0y = v(k, 1);
     double vx = v0x + half * (kick_force<Damped>(fx, v0x, lambda) * inv_m - mid.strain_rate[0] * v0x);
-    vx -= (half * mid.shear_rate) * v0y;
+    if constexpr (Sheared) vx -= (half * mid.shear_rate) * v0y;
     const double vy = v0y + half * (kick_force<Damped>(fy, v0y, lambda) * inv_m - mid.strain_rate[1] * v0y);
     const double w = omega(k) + half * kick_force<Damped>(t, omega(k), lambda) / inertia(k);
     v(k, 0) = vx;
