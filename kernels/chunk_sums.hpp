@@ -23,8 +23,8 @@ enum ParticleSlot {
   kViscousXX,  // the contacts' affine viscous compliance (StepTotals::viscous)
   kViscousXY,
   kViscousYY,
-  kViscousXXXY,  // the shear's rows (rx^3 ry, rx ry^3)
-  kViscousXYYY,
+  kViscousXXShear,  // the shear's rows (rx^3 ry, rx ry^3)
+  kViscousYYShear,
   kMaxForce2,
   kMaxTorque,
   kMaxDisplacement2,

@@ -176,8 +176,8 @@ StepTotals DemCore::read_totals() const {
   t.viscous[0][0] = parts[kViscousXX];
   t.viscous[0][1] = t.viscous[1][0] = parts[kViscousXY];
   t.viscous[1][1] = parts[kViscousYY];
-  t.viscous[0][2] = t.viscous[2][0] = parts[kViscousXXXY];
-  t.viscous[1][2] = t.viscous[2][1] = parts[kViscousXYYY];
+  t.viscous[0][2] = t.viscous[2][0] = parts[kViscousXXShear];
+  t.viscous[1][2] = t.viscous[2][1] = parts[kViscousYYShear];
   t.viscous[2][2] = parts[kViscousXY];
   t.max_force = std::sqrt(parts[kMaxForce2]);
   t.max_torque = parts[kMaxTorque];

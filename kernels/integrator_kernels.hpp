@@ -73,7 +73,7 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
   const double half = 0.5 * dt;
   double ke_t = 0.0, ke_r = 0.0, free_r = 0.0, max_f2 = 0.0, max_t = 0.0, px = 0.0, py = 0.0, mass = 0.0;
   double wxx = 0.0, wxy = 0.0, wyx = 0.0, wyy = 0.0;
-  double vxx = 0.0, vxy = 0.0, vyy = 0.0, vxxxy = 0.0, vxyyy = 0.0;
+  double vxx = 0.0, vxy = 0.0, vyy = 0.0, vxx_shear = 0.0, vyy_shear = 0.0;
   const int stop = dm::min(n, (chunk + 1) * kChunk);
   for (int k = chunk * kChunk; k < stop; ++k) {
     double fx = 0.0, fy = 0.0, t = 0.0;
@@ -101,8 +101,8 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
         vxy += w * rx2 * ry2;
         vyy += w * ry2 * ry2;
         const double rxy = rp(p, 0) * rp(p, 1);
-        vxxxy += w * rx2 * rxy;
-        vxyyy += w * rxy * ry2;
+        vxx_shear += w * rx2 * rxy;
+        vyy_shear += w * rxy * ry2;
       }
     }
     f(k, 0) = fx;
@@ -137,8 +137,8 @@ KOKKOS_INLINE_FUNCTION void GatherAndKickKernel::run(int chunk) const {
   partials(chunk, kViscousXX) = vxx;
   partials(chunk, kViscousXY) = vxy;
   partials(chunk, kViscousYY) = vyy;
-  partials(chunk, kViscousXXXY) = vxxxy;
-  partials(chunk, kViscousXYYY) = vxyyy;
+  partials(chunk, kViscousXXShear) = vxx_shear;
+  partials(chunk, kViscousYYShear) = vyy_shear;
   partials(chunk, kMaxForce2) = max_f2;
   partials(chunk, kMaxTorque) = max_t;
   partials(chunk, kMomentumX) = px;
