@@ -21,17 +21,6 @@ bool CellControlSettings::isotropic_pressure(double& pressure) const {
   return true;
 }
 
-PeriodicCell periodic_cell_of(const CellState& cell) {
-  PeriodicCell c;
-  for (int a = 0; a < 2; ++a) {
-    c.length[a] = cell.length[a];
-    c.strain_rate[a] = cell.rate[a] / cell.length[a];
-  }
-  c.tilt = cell.tilt;
-  c.shear_rate = cell.shear_rate;
-  return c;
-}
-
 double cell_rate(const CellState& cell, int component) {
   return component == kCell12 ? cell.shear_rate : cell.rate[component] / cell.length[component];
 }

@@ -64,8 +64,6 @@ class CellControl {
   CellControlSettings settings_;
 };
 
-// The cell as the kernels see it (shape, rates) from its state.
-PeriodicCell periodic_cell_of(const CellState& cell);
 // The rates e_c of a cell state, and the stress component sigma_c (the symmetric part for 12).
 double cell_rate(const CellState& cell, int component);
 double stress_component(const double stress[2][2], int component);

@@ -121,7 +121,8 @@ void Simulation::end_step(const StepTotals& totals) {
 // A tilt past half a length re-maps the cell to the equivalent one of tilt - k L1 (LAMMPS's
 // triclinic flip): the same lattice of images, so every disk keeps its place and every pair its
 // nearest image, contact and history (DemCore::shift_images); only the reduced coordinates and
-// the neighbor grid change. The cell's widths then stay above sqrt(3)/2 of its lengths'.
+// the neighbor grid change. The width across the slanted faces then stays above
+// L1 / sqrt(1 + (L1 / 2 L2)^2), 0.89 L1 in a square cell.
 void Simulation::remap_if_tilted() {
   const double l1 = cell_.length[0];
   if (!(std::abs(cell_.tilt) > remap_fraction_ * l1)) return;

@@ -27,10 +27,7 @@ ElasticNetwork elastic_network(const SystemState& state, const ContactParams& pa
   net.phi = summary.phi;
   net.z = summary.z;
 
-  PeriodicCell cell;
-  cell.length[0] = state.cell.length[0];
-  cell.length[1] = state.cell.length[1];
-  cell.tilt = state.cell.tilt;
+  const PeriodicCell cell = periodic_cell_of(state.cell);
   std::vector<Bond> all;
   all.reserve(c.size());
   for (int q = 0; q < c.size(); ++q) {

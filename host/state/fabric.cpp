@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "kernels/contact_law.hpp"
-#include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
 namespace {
@@ -20,10 +19,7 @@ void deviator_form(double d11, double d22, double d12, double& a, double& theta)
 Fabric fabric_of(const SystemState& st) {
   const ParticleSnapshot& p = st.particles;
   const ContactSnapshot& c = st.contacts;
-  PeriodicCell cell;
-  cell.length[0] = st.cell.length[0];
-  cell.length[1] = st.cell.length[1];
-  cell.tilt = st.cell.tilt;
+  const PeriodicCell cell = periodic_cell_of(st.cell);
   Fabric f;
   double n11 = 0, n22 = 0, n12 = 0, fn = 0;  // sums of n n, F_N n n, F_N
   double t11 = 0, t22 = 0, t12 = 0;          // sums of F_T (t n + n t) / 2

@@ -3,6 +3,7 @@
 // exactly (restart) and to analyse or draw it.
 #include <string>
 
+#include "kernels/periodic_cell.hpp"
 #include "kernels/snapshot.hpp"
 
 namespace cohdem {
@@ -14,6 +15,18 @@ struct CellState {
   double tilt = 0.0;            // h_12, within +-L1/2
   double shear_rate = 0.0;      // (dh/dt h^-1)_12
 };
+
+// The cell as the kernels see it (shape, rates) from its state.
+inline PeriodicCell periodic_cell_of(const CellState& cell) {
+  PeriodicCell c;
+  for (int a = 0; a < 2; ++a) {
+    c.length[a] = cell.length[a];
+    c.strain_rate[a] = cell.rate[a] / cell.length[a];
+  }
+  c.tilt = cell.tilt;
+  c.shear_rate = cell.shear_rate;
+  return c;
+}
 
 struct SystemState {
   ParticleSnapshot particles;
