@@ -25,10 +25,20 @@ include(cmake/Dependencies.cmake)
 # nvcc_wrapper forwards these to the host compiler in the CUDA variant.
 set(COHDEM_WARNINGS -Wall -Wextra)
 
+# COHDEM_UNITY: the host layers, the renderer and the program compiled as a few large translation
+# units (CMake's unity build, 8 files a unit). In the CUDA variant every file pays nvcc's own pass
+# over the Kokkos headers, most of its compile time (docs/PERFORMANCE.md, "Compile times"), so
+# it is on there by default; off otherwise, where an edit then recompiles one file. The kernels
+# and the tests stay a file a unit: merged kernels could be inlined across files, which moves
+# their rounding.
+option(COHDEM_UNITY "Unity build of the host layers and the program" ${COHDEM_CUDA})
+
 add_subdirectory(kernels)
+set(CMAKE_UNITY_BUILD ${COHDEM_UNITY})
 add_subdirectory(host)
 add_subdirectory(render)
 add_subdirectory(apps)
+set(CMAKE_UNITY_BUILD OFF)
 if(COHDEM_TESTS)
   enable_testing()
   add_subdirectory(tests)

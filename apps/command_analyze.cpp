@@ -12,6 +12,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "host/analysis/consolidation_fit.hpp"
+#include "host/analysis/failure_points.hpp"
 #include "host/analysis/run_analysis.hpp"
 #include "host/state/statistics.hpp"
 
@@ -100,6 +101,47 @@ std::vector<double> fitted(const std::vector<RunAnalysis>& runs, double Consolid
   return v;
 }
 
+// A yield-surface probe's failure points over the runs, per consolidation pressure, and the
+// modified Cam-clay ellipse fitted to each level and to all levels together.
+void print_failure_points(const std::vector<RunAnalysis>& runs) {
+  std::vector<ProbeDirection> all;
+  for (const RunAnalysis& r : runs) all.insert(all.end(), r.probes.begin(), r.probes.end());
+  if (all.empty()) return;
+  const std::vector<FailurePoint> points = failure_points(all);
+  const double reduced = runs.front().reduced_per_absolute;
+  const std::string p = runs.front().pressure_name;
+  fmt::print("yield probe: failure points over {} run(s), (p, q) / p_c (p_c the consolidation {}), mean +- standard "
+             "error over the samples that failed; bracket: half the last step\n",
+             runs.size(), p);
+  fmt::print("{:>10} {:>7} {:>7} {:>18} {:>18} {:>8}\n", "p_c", "theta", "failed", "p/p_c", "q/p_c", "bracket");
+  for (const FailurePoint& f : points)
+    fmt::print("{:>10.4g} {:>7g} {:>7} {:>18} {:>18} {:>8.3g}\n", f.consolidation * reduced, f.theta,
+               fmt::format("{}/{}", f.failed, f.samples),
+               f.failed ? fmt::format("{:.4f} +- {:.4f}", f.p, f.p_error) : std::string("-"),
+               f.failed ? fmt::format("{:.4f} +- {:.4f}", f.q, f.q_error) : std::string("-"), f.bracket);
+  const auto print_fit = [&](const std::string& what, const std::vector<FailurePoint>& level) {
+    const CamClayFit c = fit_cam_clay(level);
+    if (c.points == 0) {
+      fmt::print("  modified Cam-clay, {}: no fit (fewer than 2 failure points below p_c, or none above the p axis)\n",
+                 what);
+      return;
+    }
+    fmt::print("  modified Cam-clay q'^2 = M^2 (p' + t)(1 - p'), {}: M = {:.4f}, t = {:.4f}, critical state at p' = "
+               "{:.4f}, rms(q') = {:.3g} over {} points\n",
+               what, c.m, c.t, c.peak_p(), c.rms, c.points);
+  };
+  std::vector<double> levels;
+  for (const FailurePoint& f : points)
+    if (levels.empty() || levels.back() != f.consolidation) levels.push_back(f.consolidation);
+  for (double level : levels) {
+    std::vector<FailurePoint> at;
+    for (const FailurePoint& f : points)
+      if (f.consolidation == level) at.push_back(f);
+    print_fit(fmt::format("p_c = {:.4g}", level * reduced), at);
+  }
+  if (levels.size() > 1) print_fit("every level together", points);
+}
+
 int analyze_command(const AnalyzeOptionsCli& o) {
   std::vector<RunAnalysis> runs;
   for (const std::string& file : o.files) {
@@ -122,6 +164,7 @@ int analyze_command(const AnalyzeOptionsCli& o) {
   } else if (runs.size() > 1) {
     fmt::print("campaign of {} runs: {} fitted, too few for a sample-to-sample scatter\n", runs.size(), fits);
   }
+  print_failure_points(runs);
   return kExitSuccess;
 }
 

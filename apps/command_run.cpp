@@ -212,10 +212,17 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
         fmt::print(
             "{} state {} {}: {} after {:.4g} T0 ({:.1f} s): Phi = {:.5f}, z = {:.4f} (z+ {:.3f}, z- {:.3f}, "
             "z0 {:.3f}), {} distant pairs\n",
-            name, r.stage, st.label, r.equilibrated ? "done" : "GOAL MISSED",
-            r.stage_time / scene.inertial_time_at(st.pressure), r.wall_seconds, s.phi, s.z, s.z_plus, s.z_minus,
+            name, r.stage, st.label, r.equilibrated ? "done" : st.on_path ? "FAILED" : "GOAL MISSED",
+            r.stage_time / scene.inertial_time_at(st.on_path ? st.scale_pressure : st.pressure), r.wall_seconds, s.phi, s.z, s.z_plus, s.z_minus,
             s.z_zero, s.distant);
-        if (!r.equilibrated && st.kind == Stage::Kind::relax)
+        if (!r.equilibrated && st.on_path)
+          fmt::print("{} state {} ({}): no equilibrium at this stress: {}; its path ends here\n", name, r.stage,
+                     st.label,
+                     r.path.strain > scene.path.failure_strain
+                         ? fmt::format("strain {:.3g} past path.failure_strain = {}", r.path.strain,
+                                       scene.path.failure_strain)
+                         : fmt::format("not within {} T0", scene.program.max_time));
+        else if (!r.equilibrated && st.kind == Stage::Kind::relax)
           fmt::print(stderr, "cohdem: {} state {} ({}) NOT equilibrated within {} T0 (criteria not met: {}){}\n", name,
                      r.stage, st.label, scene.program.max_time, unmet_criteria(r.criteria),
                      scene.program.stop_on_failure ? "; the sample stops here" : "; going on");

@@ -10,6 +10,8 @@ Writes into DIR, one figure each, skipping (with a line saying why) those whose 
   force_distribution.png   p(F_N) and p(F_N/P*) of the chosen states
   scattering_function.png  I(k) of the chosen states, with the power law k^-d_F of the fit
   moduli.png               B, G, B_voigt, B_reuss vs P* of the mechanically stable states
+  yield_surface.png        a yield-surface probe's failure points, (p, q) / p_c over the files, with
+                           the modified Cam-clay ellipse fitted per consolidation level and to all
 
 The chosen states are those given by --states (group numbers of /states, the same in every
 file), by default the lowest, middle and highest P* of the analysed compression states of each
@@ -22,6 +24,7 @@ import argparse
 import itertools
 import os
 import sys
+import tomllib
 from dataclasses import dataclass
 
 import matplotlib
@@ -72,6 +75,9 @@ class Run:
     pressure_name: str  # "P*" or "P/K_N"
     states: list  # the analysed states, in order of saving
     fit: dict | None  # attributes of /analysis, the consolidation-curve fit
+    probe: list  # a probe's states, in order: (p0, theta, sigma_11, sigma_22, failed)
+    ocr: float  # the scene's path.OCR
+    reduced: float  # the reduced pressure of a unit absolute one (P* = a P / F0, ...), NaN if unknown
 
 
 # ----------------------------------------------------------------------------------- reading
@@ -96,14 +102,28 @@ def read_run(path):
         if text(f.attrs.get("format", "")) != "cohdem-run":
             raise RunError(f"{path}: not a cohdem run file (no format = \"cohdem-run\")")
         try:
-            states = [read_state(name, g) for name, g in f.get("states", {}).items() if "analysis" in g]
+            groups = sorted(f.get("states", {}).items(), key=lambda item: int(item[0]))
+            states = [read_state(name, g) for name, g in groups if "analysis" in g]
             fit = dict(f["analysis"].attrs) if "analysis" in f else None
+            probe = [probe_point(g) for _, g in groups
+                     if "path_point" in g.attrs and text(g.attrs.get("label", "")).startswith("probe")]
+            scene = tomllib.loads(text(f.attrs.get("scene", "")))
+            ratios = [float(g["analysis"].attrs["pressure_reduced"]) / float(g.attrs["pressure"]) for _, g in groups
+                      if "analysis" in g and float(g.attrs.get("pressure", 0)) > 0]
         except (OSError, KeyError, ValueError) as e:
             raise RunError(f"{path}: truncated or corrupt run file ({e})") from e
     if not states:
         raise RunError(f"{path}: no analysis in it (no state has an analysis group; run `cohdem analyze`)")
     stem = os.path.splitext(os.path.basename(path))[0]
-    return Run(path, stem, text(states[0].analysis.get("pressure_name", "P*")), states, fit)
+    ocr = float(scene.get("path", {}).get("OCR", 1.0))
+    return Run(path, stem, text(states[0].analysis.get("pressure_name", "P*")), states, fit, probe, ocr,
+               ratios[0] if ratios else np.nan)
+
+
+def probe_point(g):
+    """path_point (docs/FILE_FORMAT.md): x, theta, p0, sigma_11, sigma_22, sigma_12, mask, strain, failed."""
+    x, theta, p0, s11, s22, _, _, _, failed = (float(v) for v in g.attrs["path_point"])
+    return p0, theta, s11, s22, failed != 0
 
 
 def read_state(name, g):
@@ -350,6 +370,80 @@ def draw_power_law(ax, s, colour):
 # -------------------------------------------------------------------------------------- main
 
 
+def failure_brackets(run):
+    """Each probe direction of a run: (p_c, theta, p, q, half-bracket) at its failure, absolute;
+    the bracket runs from the last state held (the start, isotropic at p0, if none) to the failed
+    one. Directions that never failed give nothing."""
+    out, current = [], None
+    for p0, theta, s11, s22, failed in run.probe:
+        if current is None or current["theta"] != theta or current["p0"] != p0 or current["done"]:
+            current = {"p0": p0, "theta": theta, "held": (p0, 0.0), "done": False}
+        p, q = 0.5 * (s11 + s22), 0.5 * (s22 - s11)
+        if failed:
+            (hp, hq), current["done"] = current["held"], True
+            out.append((p0 * run.ocr, theta, 0.5 * (hp + p), 0.5 * (hq + q), 0.5 * np.hypot(p - hp, q - hq)))
+        else:
+            current["held"] = (p, q)
+    return out
+
+
+def cam_clay(points):
+    """Least squares of q'^2 = M^2 (p' + t)(1 - p') over points (p', q') below p' = 1: (M, t, rms)."""
+    pts = np.array([(p, q) for p, q in points if p < 1])
+    if len(pts) < 2:
+        return None
+    p, q = pts[:, 0], pts[:, 1]
+    (a, b), *_ = np.linalg.lstsq(np.column_stack([p * (1 - p), 1 - p]), q * q, rcond=None)
+    if not a > 0:
+        return None
+    ellipse = np.sqrt(np.clip(a * p * (1 - p) + b * (1 - p), 0, None))
+    return np.sqrt(a), b / a, float(np.sqrt(np.mean((np.abs(q) - ellipse) ** 2)))
+
+
+def plot_yield_surface(runs):
+    groups = {}
+    for run in runs:
+        for pc, theta, p, q, half in failure_brackets(run):
+            groups.setdefault((round(pc, 12), theta), []).append((p / pc, q / pc, half / pc))
+    if not groups:
+        raise Skip("no failed probe direction (no [path] of type \"probe\", or none failed)")
+    levels = sorted({pc for pc, _ in groups})
+    reduced = runs[0].reduced
+    fig, ax = plt.subplots(figsize=(6.4, 4.8))
+    means = {}
+    for k, pc in enumerate(levels):
+        pts = []
+        for (level, theta), members in sorted(groups.items()):
+            if level != pc:
+                continue
+            v = np.array(members)
+            error = v[:, :2].std(axis=0, ddof=1) / np.sqrt(len(v)) if len(v) > 1 else np.zeros(2)
+            pts.append((*v[:, :2].mean(axis=0), *error))
+        pts = np.array(pts)
+        means[pc] = pts
+        name = f"$p_c$ = {pc:.4g}" if not np.isfinite(reduced) else f"${pressure_tex(runs[0])}_c$ = {pc * reduced:.4g}"
+        ax.errorbar(pts[:, 0], pts[:, 1], xerr=pts[:, 2], yerr=pts[:, 3], fmt=FILE_MARKERS[k % len(FILE_MARKERS)],
+                    capsize=3, label=f"{name}: failure points")
+        fit = cam_clay(pts[:, :2])
+        if fit:
+            m, t, rms = fit
+            x = np.linspace(-t, 1, 200)
+            ax.plot(x, m * np.sqrt(np.clip((x + t) * (1 - x), 0, None)), ":", color=f"C{k}",
+                    label=f"{name}: M = {m:.3f}, t = {t:.3f}, rms {rms:.2g}")
+    if len(levels) > 1:
+        fit = cam_clay(np.concatenate([means[pc][:, :2] for pc in levels]))
+        if fit:
+            m, t, rms = fit
+            x = np.linspace(-t, 1, 200)
+            ax.plot(x, m * np.sqrt(np.clip((x + t) * (1 - x), 0, None)), "-", color="k",
+                    label=f"all levels: M = {m:.3f}, t = {t:.3f}, rms {rms:.2g}")
+    ax.axhline(0, color="0.5", lw=0.8)
+    ax.set(xlabel=r"$p / p_c$", ylabel=r"$q / p_c$",
+           title=r"modified Cam-clay: $q'^2 = M^2 (p' + t)(1 - p')$")
+    ax.legend(loc="best")
+    return fig
+
+
 def parse_args(argv):
     parser = argparse.ArgumentParser(description="Plots the analysis of cohdem run files as PNG files.")
     parser.add_argument("runs", nargs="+", metavar="RUN.h5", help="run files written by `cohdem analyze`")
@@ -379,7 +473,8 @@ def main(argv):
              ("coordination", lambda: plot_coordination(runs)),
              ("force_distribution", lambda: plot_force_distribution(runs, chosen)),
              ("scattering_function", lambda: plot_scattering(runs, chosen)),
-             ("moduli", lambda: plot_moduli(runs))]
+             ("moduli", lambda: plot_moduli(runs)),
+             ("yield_surface", lambda: plot_yield_surface(runs))]
     for name, make in plots:
         try:
             fig = make()

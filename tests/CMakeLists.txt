@@ -73,9 +73,11 @@ cohdem_add_test(test_remaining_estimate SOURCES test_remaining_estimate.cpp LIBS
 cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
 cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_dynamics)
 cohdem_add_test(test_restart SOURCES test_restart.cpp LIBS cohdem_protocol)
+cohdem_add_test(test_stress_path SOURCES test_stress_path.cpp LIBS cohdem_protocol)
 cohdem_add_test(test_moduli SOURCES test_moduli.cpp LIBS cohdem_host cohdem_observers)
 cohdem_add_test(test_render SOURCES test_render.cpp LIBS cohdem_host)
 cohdem_add_test(test_analysis SOURCES test_analysis.cpp LIBS cohdem_host cohdem::hdf5)
+cohdem_add_test(test_failure_points SOURCES test_failure_points.cpp LIBS cohdem_analysis)
 
 # The default scene, shortened, through the command-line program.
 add_test(NAME e2e_default_scene COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e_default_scene.sh

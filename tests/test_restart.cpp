@@ -42,7 +42,7 @@ timeseries_every = 100
   const std::string file = (dir / "run.h5").string();
   std::filesystem::remove(file);
   RunFile::create(file, scene.text);
-  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, {}, 0.0, 0.0, {}},
+  RunFile::append(file, StateRecord{first.snapshot(), "checkpoint", 0, false, {}, {}, 0.0, 0.0, {}, Branch::preparation, {}},
                   first.take_timeseries());
 
   const SystemState saved = RunFile::read_state(file, 0).state;

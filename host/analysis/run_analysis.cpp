@@ -59,6 +59,8 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
         "not made: the model defines it in P* = a P / F0, for cohesive compressions (this run has F0 = 0)";
     out.compression = {};
   }
+  out.reduced_per_absolute = scene.reduced_pressure(1.0);
+  if (scene.path.type == PathSpec::Type::probe) out.probes = probe_directions(RunFile::read_records(path), scene.path.ocr);
   if (write) write_run_analysis(path, out.states, out.fit.points > 0 ? &out.fit : nullptr, out.pressure_name);
   return out;
 }

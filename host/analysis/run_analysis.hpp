@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host/analysis/analysis_file.hpp"
+#include "host/analysis/failure_points.hpp"
 #include "host/scene/scene.hpp"
 
 namespace cohdem {
@@ -18,6 +19,8 @@ struct RunAnalysis {
   ConsolidationFit fit;                               // empty (points = 0) when too few states
   std::string no_fit_reason;                          // why no fit was tried; empty when one was
   std::string pressure_name;
+  double reduced_per_absolute = 1;     // the reduced pressure of a unit absolute one (P* = a P / F0, ...)
+  std::vector<ProbeDirection> probes;  // a yield-surface probe's directions ([path] type "probe")
 };
 
 // The analysis settings of a scene (mesh, histogram bins, tolerances).

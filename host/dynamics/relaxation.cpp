@@ -7,12 +7,17 @@
 namespace cohdem {
 
 Relaxation::Relaxation(Simulation& simulation, const EquilibriumCriterion& criterion, double max_time, int check_every,
-                       const std::function<void(const Progress&)>& on_progress, double progress_seconds)
+                       const std::function<void(const Progress&)>& on_progress, double progress_seconds,
+                       double max_strain)
     : SteppingTask(simulation),
       criterion_(criterion),
       on_progress_(on_progress),
       check_every_(check_every),
       progress_seconds_(progress_seconds),
+      max_strain_(max_strain),
+      l1_(simulation.cell().length[0]),
+      l2_(simulation.cell().length[1]),
+      tilt_(simulation.unwrapped_tilt()),
       max_steps_((long long)std::ceil(max_time / simulation.dt())),
       t_start_(simulation.time()),
       start_(Clock::now()),
@@ -27,6 +32,13 @@ void Relaxation::after_step() {
     if (result_.last_check.converged()) {
       result_.equilibrated = true;
       return;
+    }
+    if (max_strain_ < HUGE_VAL) {
+      result_.strain = strain_since(l1_, l2_, tilt_, sim);
+      if (result_.strain > max_strain_) {
+        result_.strain_exceeded = true;
+        return;
+      }
     }
   }
   if (on_progress_ && (k & 255) == 0) {
@@ -46,6 +58,7 @@ void Relaxation::after_step() {
 RelaxResult Relaxation::result() {
   Simulation& sim = simulation_;
   if (!result_.equilibrated) result_.last_check = sim.check(criterion_);
+  result_.strain = strain_since(l1_, l2_, tilt_, sim);
   result_.simulated_time = sim.time_ - t_start_;
   result_.wall_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
   return result_;

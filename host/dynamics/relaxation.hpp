@@ -12,9 +12,11 @@ namespace cohdem {
 class Relaxation : public SteppingTask {
  public:
   Relaxation(Simulation& simulation, const EquilibriumCriterion& criterion, double max_time, int check_every,
-             const std::function<void(const Progress&)>& on_progress, double progress_seconds);
+             const std::function<void(const Progress&)>& on_progress, double progress_seconds, double max_strain);
 
-  bool finished() const override { return result_.equilibrated || done_ >= max_steps_; }
+  bool finished() const override {
+    return result_.equilibrated || result_.strain_exceeded || done_ >= max_steps_;
+  }
   void after_step() override;
   RelaxResult result();  // once finished: the last check, the simulated and wall time
 
@@ -23,7 +25,8 @@ class Relaxation : public SteppingTask {
   const EquilibriumCriterion& criterion_;
   const std::function<void(const Progress&)>& on_progress_;
   int check_every_;
-  double progress_seconds_;
+  double progress_seconds_, max_strain_;
+  double l1_, l2_, tilt_;  // the cell at the start (strain_since)
   long long max_steps_, done_ = 0;
   double t_start_;
   Clock::time_point start_, last_report_;

@@ -27,6 +27,12 @@ EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool str
                               stress_controlled);
 }
 
+double strain_since(double l1, double l2, double tilt, const Simulation& now) {
+  const CellState& c = now.cell();
+  return std::max({std::abs(std::log(c.length[0] / l1)), std::abs(std::log(c.length[1] / l2)),
+                   std::abs(now.unwrapped_tilt() - tilt) / c.length[1]});
+}
+
 CellControlSettings stress_control_for(const Scene& scene, double pressure, const ParticleSnapshot& grains) {
   CellControlSettings s = CellControlSettings::isotropic(pressure);
   Scene at_p = scene;
@@ -128,6 +134,7 @@ void Simulation::remap_if_tilted() {
   if (!(std::abs(cell_.tilt) > remap_fraction_ * l1)) return;
   const int k = int(std::lround(cell_.tilt / l1));
   cell_.tilt -= k * l1;
+  remapped_tilt_ += k * l1;
   core_.shift_images(k);
   ++remaps_;
 }
@@ -149,8 +156,9 @@ double Simulation::solid_fraction() const { return grain_area_ / (cell_.length[0
 double Simulation::coordination() const { return 2.0 * totals_.interacting / std::max(1, size()); }
 
 RelaxResult Simulation::relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
-                              const std::function<void(const Progress&)>& on_progress, double progress_seconds) {
-  Relaxation task(*this, criterion, max_time, check_every, on_progress, progress_seconds);
+                              const std::function<void(const Progress&)>& on_progress, double progress_seconds,
+                              double max_strain) {
+  Relaxation task(*this, criterion, max_time, check_every, on_progress, progress_seconds, max_strain);
   run(task);
   return task.result();
 }

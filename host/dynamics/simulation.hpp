@@ -1,6 +1,7 @@
 #pragma once
 // One sample in time: the kernels' particle system plus the cell and its control, advanced step
 // by step; "run until equilibrium or the time budget is spent".
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -17,6 +18,10 @@ namespace cohdem {
 
 struct RelaxResult {
   bool equilibrated = false;
+  // Stopped because the cell's strain since the start passed the limit (a stress the sample
+  // cannot hold: Simulation::relax's max_strain); `strain` is that strain at the last check.
+  bool strain_exceeded = false;
+  double strain = 0.0;
   EquilibriumCheck last_check;
   double simulated_time = 0.0;  // spent in this call
   double wall_seconds = 0.0;
@@ -58,9 +63,11 @@ class Simulation {
   void set_lockstep(Lockstep* lockstep) { lockstep_ = lockstep; }
 
   // Runs until the equilibrium criterion holds (checked every `check_every` steps of the global
-  // step count) or `max_time` of simulated time is spent.
+  // step count) or `max_time` of simulated time is spent, or, at a check, the cell's strain since
+  // the start (strain_since) exceeds `max_strain`.
   RelaxResult relax(const EquilibriumCriterion& criterion, double max_time, int check_every,
-                    const std::function<void(const Progress&)>& on_progress = nullptr, double progress_seconds = 5.0);
+                    const std::function<void(const Progress&)>& on_progress = nullptr, double progress_seconds = 5.0,
+                    double max_strain = HUGE_VAL);
   // Advances `steps` time steps.
   void advance(long long steps);
 
@@ -78,6 +85,8 @@ class Simulation {
   int size() const { return core_.particles().size(); }
   const CellState& cell() const { return cell_; }
   int remaps() const { return remaps_; }  // tilt re-mappings so far (remap_if_tilted)
+  // The tilt as if never re-mapped: the shear the cell has taken since it was created.
+  double unwrapped_tilt() const { return cell_.tilt + remapped_tilt_; }
   // The tilt, as a fraction of L1, past which the cell is re-mapped (0.5, the least skewed
   // cell). Larger values keep a more skewed cell, valid while its widths exceed twice the
   // neighbor cutoff: the tests compare both.
@@ -111,9 +120,14 @@ class Simulation {
   long long step_ = 0;
   int timeseries_every_ = 1000;
   int remaps_ = 0;
+  double remapped_tilt_ = 0.0;  // the whole lengths taken off the tilt by the re-mappings
   double remap_fraction_ = 0.5;
   std::vector<TimeSeriesRow> rows_;
 };
+
+// The largest strain of the cell from lengths (l1, l2) and unwrapped tilt `tilt` to those of
+// `now`: max(|ln(L1 / l1)|, |ln(L2 / l2)|, |tilt change| / L2).
+double strain_since(double l1, double l2, double tilt, const Simulation& now);
 
 // The equilibrium criterion of a scene at pressure P.
 EquilibriumCriterion criterion_for(const Scene& scene, double pressure, bool stress_controlled);

@@ -107,6 +107,14 @@ void write_state(const Io& io, hid_t g, const StateRecord& r) {
     write_attr(io, g, "cell_shear", shear, {2});
   }
   write_attr(io, g, "stress", &s.stress[0][0], {2, 2});
+  // A [path] state's place on it; the program's states stay as they were.
+  if (r.path.on_path) {
+    const PathPoint& q = r.path;
+    const double mask = (q.stress_controlled[0] ? 1 : 0) + (q.stress_controlled[1] ? 2 : 0) + (q.stress_controlled[2] ? 4 : 0);
+    const double point[9] = {q.x, q.theta, q.p0, q.imposed[0], q.imposed[1], q.imposed[2], mask, q.strain,
+                             q.failed ? 1.0 : 0.0};
+    write_attr(io, g, "path_point", point, {9});
+  }
   // Only relaxations measure them; other states carry none (never a NaN in the file).
   if (std::isfinite(r.measures.max_force))
     for (const auto& [name, field] : kMeasureFields) write_attr(io, g, name, &(r.measures.*field));
@@ -282,6 +290,12 @@ std::string record_problem(const StateRecord& r) {
       return "cell_length[" + std::to_string(a) + "] = " + std::to_string(s.cell.length[a]) + " is not positive";
   if (s.step < 0) return "step = " + std::to_string(s.step) + " is negative";
   if (r.stage < -1) return "stage = " + std::to_string(r.stage) + " is below -1";
+  if (r.path.on_path) {
+    const PathPoint& q = r.path;
+    const double values[] = {q.x, q.theta, q.p0, q.imposed[0], q.imposed[1], q.imposed[2], q.strain};
+    for (double v : values)
+      if (!std::isfinite(v)) return "path_point holds " + std::to_string(v) + ", not finite";
+  }
   return {};
 }
 
@@ -312,6 +326,20 @@ void read_record_attributes(const Io& io, hid_t g, int index, StateRecord& r) {
     s.cell.shear_rate = shear[1];
   }
   read_attr(io, g, "stress", &s.stress[0][0], 4);
+  if (H5Aexists(g, "path_point") > 0) {
+    double point[9];
+    read_attr(io, g, "path_point", point, 9);
+    PathPoint& q = r.path;
+    q.on_path = true;
+    q.x = point[0], q.theta = point[1], q.p0 = point[2];
+    for (int c = 0; c < 3; ++c) q.imposed[c] = point[3 + c];
+    const int mask = point[6] >= 0 && point[6] <= 7 && point[6] == std::floor(point[6]) ? int(point[6]) : -1;
+    if (mask < 0) unreadable(io.path, "state " + state_name(index) + " is damaged: path_point holds a mask of " +
+                                          std::to_string(point[6]) + ", not a whole number in [0, 7]");
+    for (int c = 0; c < 3; ++c) q.stress_controlled[c] = (mask >> c) & 1;
+    q.strain = point[7];
+    q.failed = point[8] != 0;
+  }
   for (const auto& [name, field] : kMeasureFields)
     if (H5Aexists(g, name) > 0) r.measures.*field = read_attr<double>(io, g, name);
   if (const std::string problem = record_problem(r); !problem.empty())

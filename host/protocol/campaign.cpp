@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <tuple>
 
 #include "host/io/run_file.hpp"
@@ -22,17 +23,17 @@ std::vector<CampaignRow> campaign_rows(const Scene& scene) {
   std::vector<CampaignRow> rows;
   for (SampleType t : scene.sample.types) {
     const std::vector<Stage> plan = sample_plan(scene, t);
-    std::vector<std::vector<StateRecord>> per_sample;
+    // Each sample's states by the stage they close (a failed path state's path has no more).
+    std::vector<std::map<int, StateRecord>> per_sample;
     for (const SampleId& id : campaign_samples(scene)) {
       if (id.type != t) continue;
       const std::string path = sample_file(scene, id);
       if (!fs::exists(path)) continue;
-      std::vector<StateRecord> states = RunFile::read_records(path);
-      states.erase(states.begin(), states.begin() + std::min<size_t>(states.size(), first_program_stage(plan)));
+      std::map<int, StateRecord> states;
+      for (StateRecord& r : RunFile::read_records(path)) states.emplace(r.stage, std::move(r));
       per_sample.push_back(std::move(states));
     }
     for (int k = first_program_stage(plan); k < int(plan.size()); ++k) {
-      const size_t at = size_t(k - first_program_stage(plan));
       std::vector<double> phi, z;
       CampaignRow row;
       row.type = sample_type_name(t);
@@ -40,10 +41,11 @@ std::vector<CampaignRow> campaign_rows(const Scene& scene) {
       row.state = k;
       row.pressure = scene.reduced_pressure(plan[k].pressure);
       for (const auto& states : per_sample) {
-        if (at >= states.size()) continue;
-        phi.push_back(states[at].summary.phi);
-        z.push_back(states[at].summary.z);
-        row.equilibrated += states[at].equilibrated;
+        const auto at = states.find(k);
+        if (at == states.end()) continue;
+        phi.push_back(at->second.summary.phi);
+        z.push_back(at->second.summary.z);
+        row.equilibrated += at->second.equilibrated;
       }
       if (phi.empty()) continue;
       row.samples = int(phi.size());

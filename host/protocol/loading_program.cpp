@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "host/protocol/stress_path.hpp"
+
 #include <cmath>
 
 namespace cohdem {
@@ -52,30 +54,70 @@ std::vector<Stage> sample_plan(const Scene& scene, SampleType type) {
     s.label = fmt::format("{} {}={:.4g}", branch_name(branch), scene.pressure_name(), scene.reduced_pressure(p));
     return s;
   };
+  const auto preparation = [](Stage::Kind kind, const char* label) {
+    Stage s;
+    s.kind = kind;
+    s.label = label;
+    return s;
+  };
   std::vector<Stage> plan;
-  plan.push_back(Stage{Stage::Kind::fluid, 0.0, Branch::preparation,
-                       scene.sample.from.empty() ? "hard-disk fluid" : "from LAMMPS data"});
+  plan.push_back(
+      preparation(Stage::Kind::fluid, scene.sample.from.empty() ? "hard-disk fluid" : "from LAMMPS data"));
   if (type == SampleType::type2) {
-    plan.push_back(Stage{Stage::Kind::aggregate, 0.0, Branch::preparation, "aggregated"});
+    plan.push_back(preparation(Stage::Kind::aggregate, "aggregated"));
     if (prog.pressure > 0) plan.push_back(relax(0.0, Branch::preparation));
   }
-  plan.push_back(relax(prog.pressure, Branch::compression));
+  // A [path] from the state just planned: the isotropic unloading of an overconsolidated start,
+  // then the path's stages; the program goes on from that state (the next stage's `from`).
+  int resume_from = -1;
+  const auto push = [&](Stage s) {
+    if (resume_from >= 0) s.from = resume_from;
+    resume_from = -1;
+    plan.push_back(std::move(s));
+  };
+  const auto path_from_here = [&] {
+    const int level = int(plan.size()) - 1;
+    const double end = plan.back().pressure, p0 = end / scene.path.ocr;
+    if (scene.path.ocr > 1)
+      for (double q : falling(p0, end, prog.steps_per_decade, prog.decompression_steps_per_decade))
+        plan.push_back(relax(q, Branch::decompression));
+    append_path_stages(scene, p0, plan);
+    resume_from = level;
+  };
+  const bool has_path = scene.path.type != PathSpec::Type::none;
+  const std::vector<double>& at = scene.path.at;
+  size_t next_at = 0;
+  // Each consolidation pressure of path.at: the first compression state at or above it.
+  const auto path_if_at = [&](double p) {
+    if (!has_path || next_at >= at.size() || p < at[next_at] * (1.0 - 1e-9)) return;
+    while (next_at < at.size() && p >= at[next_at] * (1.0 - 1e-9)) ++next_at;
+    path_from_here();
+  };
 
+  push(relax(prog.pressure, Branch::compression));
+  path_if_at(prog.pressure);
   const std::vector<double> up = rising(prog.pressure, prog.max_pressure, prog.steps_per_decade);
   size_t next_cycle = 0;
   for (double p : up) {
-    plan.push_back(relax(p, Branch::compression));
+    push(relax(p, Branch::compression));
     if (next_cycle < prog.cycles.size() && p >= prog.cycles[next_cycle] * (1.0 - 1e-9)) {
       ++next_cycle;
       for (double q : falling(prog.pressure, p, prog.steps_per_decade, prog.decompression_steps_per_decade))
         plan.push_back(relax(q, Branch::unload));
       for (double q : rising(prog.pressure, p, prog.steps_per_decade)) plan.push_back(relax(q, Branch::reload));
     }
+    path_if_at(p);
+  }
+  // A level between the last step and the nominal top (a grid that stops short of it): the top.
+  if (has_path && next_at < at.size()) {
+    next_at = at.size();
+    path_from_here();
   }
   if (prog.decompress && !up.empty()) {
     for (double q : falling(prog.pressure, up.back(), prog.steps_per_decade, prog.decompression_steps_per_decade))
-      plan.push_back(relax(q, Branch::decompression));
+      push(relax(q, Branch::decompression));
   }
+  if (has_path && at.empty()) path_from_here();
   return plan;
 }
 

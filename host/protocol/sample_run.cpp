@@ -81,12 +81,26 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
   s.pressure = stage.pressure;
   Simulation sim(scene, s, has_forces);
   sim.set_lockstep(lockstep);
-  sim.set_cell_control(stress_control_for(scene, stage.pressure, s.particles));
-  const double unit = scene.inertial_time_at(stage.pressure);
+  // A path state takes its scales (T0, F1, the cell's inertia and cap) at the path's p0, and
+  // imposes its own stresses; the isotropic program's at its pressure.
+  const double scale = stage.on_path ? stage.scale_pressure : stage.pressure;
+  CellControlSettings control = stress_control_for(scene, scale, s.particles);
+  if (stage.on_path) {
+    for (int c = 0; c < kCellComponents; ++c) {
+      control.control[c] = stage.control.control[c];
+      control.stress[c] = stage.control.stress[c];
+      control.rate[c] = stage.control.rate[c];
+    }
+  }
+  sim.set_cell_control(control);
+  const double unit = scene.inertial_time_at(scale);
   sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * unit);
   const double t_start = sim.time();
+  const EquilibriumCriterion criterion =
+      stage.on_path ? EquilibriumCriterion(scene.equilibrium, scene.force_scale(scale), control, scene.grains.d_max)
+                    : criterion_for(scene, stage.pressure, true);
   const RelaxResult res = sim.relax(
-      criterion_for(scene, stage.pressure, true), scene.program.max_time * unit, scene.numerics.check_every,
+      criterion, scene.program.max_time * unit, scene.numerics.check_every,
       [&](const Progress& pr) {
         if (!report) return;
         StageProgress p;
@@ -99,7 +113,7 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
         p.budget_left = pr.budget_wall;
         report(p);
       },
-      progress_seconds);
+      progress_seconds, stage.on_path ? scene.path.failure_strain : HUGE_VAL);
   StateRecord r = make_record(scene, stage, index, sim.snapshot());
   const EquilibriumCheck& c = res.last_check;
   r.equilibrated = res.equilibrated;
@@ -108,8 +122,26 @@ StateRecord relax(const Scene& scene, const Stage& stage, int index, const Syste
                 c.kinetic_per_grain, c.max_dashpot_force, c.max_dashpot_moment};
   r.stage_time = res.simulated_time;
   r.wall_seconds = res.wall_seconds;
+  if (stage.on_path) {
+    PathPoint& q = r.path;
+    q.on_path = true;
+    q.x = stage.x;
+    q.theta = stage.theta;
+    q.p0 = stage.scale_pressure;
+    for (int k = 0; k < kCellComponents; ++k) {
+      q.stress_controlled[k] = control.stress_controlled(k);
+      q.imposed[k] = q.stress_controlled[k] ? control.stress[k] : 0.0;
+    }
+    q.strain = res.strain;
+    q.failed = !res.equilibrated;
+  }
   rows = sim.take_timeseries();
   return r;
+}
+
+// The stage after state `last`: the next one, or, after a failed path state, the end of its path.
+int next_stage(const std::vector<Stage>& plan, const StateRecord& last) {
+  return plan[last.stage].on_path && !last.equilibrated ? plan[last.stage].path_end : last.stage + 1;
 }
 
 }  // namespace
@@ -139,12 +171,16 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
     out.states = RunFile::state_count(path);
     if (out.states > 0) {
       StateRecord last = RunFile::read_state(path, out.states - 1);
-      if (last.stage < 0 || last.stage >= int(plan.size()) || last.stage != out.states - 1)
+      // State k closes stage k, except past a failed path state, whose path's other stages are
+      // never run: there the stages go on at the path's end.
+      const bool in_place = last.stage == out.states - 1 || (last.stage > out.states - 1 && last.stage < int(plan.size()) && plan[last.stage].on_path);
+      if (last.stage < 0 || last.stage >= int(plan.size()) || !in_place)
         throw std::runtime_error(
             fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
                         "does not have at that place",
                         path, out.states - 1, last.stage, plan.size()));
-      if (!last.equilibrated && plan[last.stage].kind != Stage::Kind::fluid && scene.program.stop_on_failure) {
+      if (!last.equilibrated && plan[last.stage].kind != Stage::Kind::fluid && !plan[last.stage].on_path &&
+          scene.program.stop_on_failure) {
         out.failed = true;
         out.message = fmt::format(
             "stopped at state {} ({}), which missed its goal; raise the budget in a new "
@@ -152,12 +188,21 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
             last.stage, last.label);
         return out;
       }
-      next = last.stage + 1;
+      next = next_stage(plan, last);
       state = std::move(last.state);
     }
   }
-  for (int k = next; k < int(plan.size()); ++k) {
+  // The stage the state in memory closed: a probe direction starts again from an earlier state,
+  // read back from the run file (the same bits as when it was saved).
+  int state_stage = next - 1;
+  for (int k = next; k < int(plan.size());) {
     const Stage& stage = plan[k];
+    if (stage.from >= 0 && stage.from != state_stage) {
+      const std::vector<StateRecord> records = RunFile::read_records(path);
+      for (int j = 0; j < int(records.size()); ++j)
+        if (records[j].stage == stage.from) state = RunFile::read_state(path, j).state;
+      state_stage = stage.from;
+    }
     const auto report = [&](StageProgress& p) {
       p.stage = k;
       p.stages = int(plan.size());
@@ -198,21 +243,21 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       throw NumericalFailure(
           fmt::format("{}: state {} ({}): {}; nothing of this state was saved, the run file "
                       "keeps its {} earlier state(s)",
-                      path, k, stage.label, e.what(), k));
+                      path, out.states, stage.label, e.what(), out.states));
     } catch (const Interrupted& e) {
       throw Interrupted(e.signal(), fmt::format("{}: {} during state {} ({}); the run file keeps its {} earlier "
                                                 "state(s): run the same command again to resume from there",
-                                                path, e.what(), k, stage.label, k));
+                                                path, e.what(), out.states, stage.label, out.states));
     } catch (const CellTooSmall& e) {
       // The scene check of N assumes no disk packing beyond 0.9069; large overlaps (P near K_N)
       // pack denser, and the cell of a small sample then shrinks below the neighbor cutoff.
       throw SceneError(
           fmt::format("{}: state {} ({}): sample.N = {} is too small for this run: {}; allowed: a "
                       "larger sample.N; nothing of this state was saved",
-                      path, k, stage.label, scene.sample.n, e.what()));
+                      path, out.states, stage.label, scene.sample.n, e.what()));
     }
     (k < first_program_stage(plan) ? out.preparation_seconds : out.program_seconds) += rec.wall_seconds;
-    const SavedState saved{scene, path, k, stage, rec};
+    const SavedState saved{scene, path, out.states, stage, rec};
     StateAttachments attached;
     for (size_t q = 0; q < cb.observers.size(); ++q)
       observe(q, [&](StateObserver& o) { o.before_save(saved, attached); });
@@ -226,14 +271,18 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
     RunFile::append(path, rec, rows, attached.moduli ? &*attached.moduli : nullptr);
     out.output_seconds += seconds_since(written);
     for (size_t q = 0; q < cb.observers.size(); ++q) observe(q, [&](StateObserver& o) { o.after_save(saved); });
-    out.states = k + 1;
+    ++out.states;
     if (cb.stage_done) cb.stage_done(stage, rec);
-    if (!rec.equilibrated && scene.program.stop_on_failure) {
+    // A path state that fails is the path's measured end, not the sample's failure.
+    if (!rec.equilibrated && !stage.on_path && scene.program.stop_on_failure) {
       out.failed = true;
-      out.message = fmt::format("state {} ({}) missed its goal within its budget", k, stage.label);
+      out.message = fmt::format("state {} ({}) missed its goal within its budget", out.states - 1, stage.label);
       return out;
     }
+    const int after = next_stage(plan, rec);
     state = std::move(rec.state);
+    state_stage = k;
+    k = after;
   }
   out.complete = true;
   for (size_t q = 0; q < cb.observers.size(); ++q)

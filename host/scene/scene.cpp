@@ -14,6 +14,7 @@
 #include <sstream>
 #include <utility>
 
+#include "host/scene/read_path.hpp"
 #include "host/scene/table_reader.hpp"
 
 namespace cohdem {
@@ -497,7 +498,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     throw SceneError(fmt::format("scene {}: TOML syntax error at line {}, column {}: {}", source_name, at.line,
                                  at.column, e.description()));
   }
-  static constexpr const char* kTables[] = {"material", "grains",      "sample", "program",
+  static constexpr const char* kTables[] = {"material", "grains",      "sample", "program", "path",
                                             "numerics", "equilibrium", "output", "analysis"};
   for (auto&& [key, node] : root) {
     bool known = false;
@@ -505,7 +506,7 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     if (!known)
       throw SceneError(
           fmt::format("scene {}: unknown {} '{}' (allowed tables: [material] [grains] [sample] [program] "
-                      "[numerics] [equilibrium] [output] [analysis])",
+                      "[path] [numerics] [equilibrium] [output] [analysis])",
                       source_name, node.is_table() ? "table" : "key", key.str()));
   }
 
@@ -540,6 +541,12 @@ Scene parse_scene(const std::string& toml_text, const std::string& source_name) 
     program.fail(
         "a cohesionless scene (material.F0 = 0) needs a pressure P > 0, which sets its "
         "time scale T0 = sqrt(m / P)");
+  if (root.contains("path")) {
+    const std::string unit = program.has("P_over_KN") ? "P_over_KN" : program.has("P") ? "P" : "P_star";
+    const double scale = unit == "P_star" ? s.material.f0 / s.grains.d_max : unit == "P_over_KN" ? s.material.k_n : 1.0;
+    read_path(reader("path", {"type", "at", "OCR", "step", "max", "eta", "cycles", "directions", "failure_strain"}),
+              s.program, unit, scale, s.path);
+  }
   const TableReader equilibrium = reader("equilibrium", {"force", "moment", "stress", "kinetic"});
   read_equilibrium(equilibrium, s.equilibrium);
   check_derived_scales({material, sample, program, numerics, equilibrium}, s);

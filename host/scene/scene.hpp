@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "host/scene/path_spec.hpp"
 #include "kernels/contact_params.hpp"
 
 namespace cohdem {
@@ -126,6 +127,7 @@ struct Scene {
   GrainsSpec grains;
   SampleSpec sample;
   ProgramSpec program;
+  PathSpec path;  // after the program; type none without [path]
   NumericsSpec numerics;
   EquilibriumSpec equilibrium;
   OutputSpec output;

@@ -36,12 +36,27 @@ struct EquilibriumMeasures {
   double max_dashpot_force = NAN, max_dashpot_moment = NAN;
 };
 
-// The part of a sample's plan a state belongs to (MODEL.md section 6).
-enum class Branch { preparation, compression, unload, reload, decompression };
+// The part of a sample's plan a state belongs to (MODEL.md section 6), and of a stress path after
+// it (docs/SCENES.md, "[path]"): loading along it, its unloading and reloading cycles, the
+// directions of a yield-surface probe.
+enum class Branch { preparation, compression, unload, reload, decompression, path, path_unload, path_reload, probe };
 const char* branch_name(Branch b);  // "preparation", "compression", ...
 // The branch of a saved state, from the first word of its label ("compression P*=0.01"): the
 // run file stores labels only. Branch::preparation for any other label.
 Branch branch_of_label(const std::string& label);
+
+// Where a state of a [path] lies on it (docs/SCENES.md, "[path]"): its value x and a probe's
+// direction theta (degrees), the path's p0, the stresses imposed on the components flagged, the
+// strain of the cell over its relaxation, and whether it failed: no equilibrium before that
+// strain passed path.failure_strain or the budget was spent (its path ends there).
+struct PathPoint {
+  bool on_path = false;
+  double x = 0, theta = 0, p0 = 0;
+  double imposed[3] = {0, 0, 0};  // sigma_11, sigma_22, sigma_12
+  bool stress_controlled[3] = {false, false, false};
+  double strain = 0;
+  bool failed = false;
+};
 
 struct StateRecord {
   SystemState state;
@@ -54,6 +69,7 @@ struct StateRecord {
   double stage_time = 0;    // simulated time spent in the stage
   StateSummary summary;
   Branch branch = Branch::preparation;  // the label's first word (branch_of_label)
+  PathPoint path;                       // on_path false outside a [path]
 };
 
 }  // namespace cohdem

@@ -16,12 +16,15 @@ import numpy as np
 
 from corpus import Case
 
+# P* = 1: its state of 200 disks is mechanically stable on every CPU tried (the contact kernel's
+# lanes, and so the trajectory's rounding, differ between CPUs; at P* = 0.1 that state was stable on
+# one and not on another, and then no moduli could be stored to damage).
 SCENE = """[sample]
 type = "type1"
 N = {N}
 [program]
-P_star = 0.1
-P_star_max = 0.2
+P_star = 1
+P_star_max = 2
 steps_per_decade = 3
 decompress = false
 moduli = false

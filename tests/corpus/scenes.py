@@ -346,5 +346,54 @@ def run_time():
     return m
 
 
+def paths():
+    """[path]: each key at its extremes and out of place, refused naming it; extreme legal paths run."""
+    m = []
+    top = {"program": {"P_star_max": "1"}}
+    def path(keys, name, message):
+        m.append(check(f"path_{name}", scene(merge(top, {"path": keys})), message))
+    path({"step": "0.1"}, "no_type", "path.type")
+    for i, value in enumerate(['"triaxial"', '""', "1", "[]"]):
+        path({"type": value}, safe(f"type_{i}_{value}"), "path.type")
+    bad = ["nan", "inf", '"1"', "[1]", "true"]
+    refused_values = {"step": ["0", "-1", "1e308", "9223372036854775807"],
+                      "max": ["0", "-1", "1e308", "5e-324", "9223372036854775807"],
+                      "OCR": ["0", "-1", "1e308", "5e-324", "9223372036854775807"],
+                      "failure_strain": ["0", "-1", "1e308", "9223372036854775807"],
+                      "eta": ["-1", "1", "1e308", "9223372036854775807"]}
+    for key, values in refused_values.items():
+        kind = '"proportional"' if key == "eta" else '"biaxial"'
+        for i, value in enumerate(values + bad):
+            path({"type": kind, key: value}, safe(f"{key}_{i}_{value}"), "path." + key)
+    path({"type": '"biaxial"', "eta": "0.1"}, "eta_on_biaxial", "path.eta")
+    path({"type": '"constant_p"', "directions": "[0]"}, "directions_on_constant_p", "path.directions")
+    path({"type": '"probe"', "cycles": "[0.5]"}, "cycles_on_probe", "path.cycles")
+    path({"type": '"probe"', "directions": "[]"}, "directions_empty", "path.directions")
+    path({"type": '"probe"', "directions": "[30, 30]"}, "directions_twice", "path.directions")
+    path({"type": '"probe"', "directions": "[-1]"}, "directions_negative", "path.directions")
+    path({"type": '"probe"', "directions": "[nan]"}, "directions_nan", "path.directions")
+    path({"type": '"biaxial"', "at": "[2]"}, "at_above_top", "path.at")
+    path({"type": '"biaxial"', "at": "[0.5, 0.1]"}, "at_decreasing", "path.at")
+    path({"type": '"biaxial"', "at": "[]"}, "at_empty", "path.at")
+    path({"type": '"biaxial"', "OCR": "1000"}, "OCR_below_start", "path.OCR")
+    path({"type": '"biaxial"', "cycles": "[5]"}, "cycles_above_max", "path.cycles")
+    path({"type": '"biaxial"', "step": "1e-7"}, "too_many_states", "path.step")
+    path({"type": '"biaxial"', "unknown": "1"}, "unknown_key", "path.unknown")
+    m.append(check("path_not_a_table", "path = 1\n" + scene(top), "'path' must be a table"))
+    m.append(check("path_from_P_star_0", scene({"program": {"P_star": "0"}, "path": {"type": '"biaxial"'}}), "[path]"))
+    # Legal extremes, run with tiny budgets: each ends, failing or not.
+    for name, keys in [("probe_every_direction_tiny_step", {"type": '"probe"', "step": "1e-3", "max": "3e-3",
+                                                          "directions": "[0, 90, 180, 270, 359.5]",
+                                                          "failure_strain": "5e-324"}),
+                       ("shear_huge_stress", {"type": '"simple_shear"', "step": "1e5", "max": "2e5",
+                                              "failure_strain": "1"}),
+                       ("proportional_extreme_eta", {"type": '"proportional"', "eta": "-0.999", "step": "1",
+                                                     "max": "1", "OCR": "1"})]:
+        m.append(runs(f"run_path_{name}", ["run", "scene.toml"],
+                      files={"scene.toml": scene({"path": keys, "program": {"on_failure": '"continue"'}}, RUN_BASE)},
+                      timeout=60.0))
+    return m
+
+
 def cases(ctx):
-    return matrix() + structure() + files_and_paths() + refused_by_run() + run_time()
+    return matrix() + structure() + files_and_paths() + refused_by_run() + run_time() + paths()
