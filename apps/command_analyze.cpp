@@ -122,22 +122,39 @@ void print_failure_points(const std::vector<RunAnalysis>& runs) {
   const auto print_fit = [&](const std::string& what, const std::vector<FailurePoint>& level) {
     const CamClayFit c = fit_cam_clay(level);
     if (c.points == 0) {
-      fmt::print("  modified Cam-clay, {}: no fit (fewer than 2 failure points below p_c, or none above the p axis)\n",
-                 what);
+      fmt::print("  modified Cam-clay, {}: no fit (fewer than 2 failure points, or one that no surface reaches)\n", what);
       return;
     }
-    fmt::print("  modified Cam-clay q'^2 = M^2 (p' + t)(1 - p'), {}: M = {:.4f}, t = {:.4f}, critical state at p' = "
-               "{:.4f}, rms(q') = {:.3g} over {} points\n",
-               what, c.m, c.t, c.peak_p(), c.rms, c.points);
+    fmt::print("  modified Cam-clay (ellipse q'^2 = M^2 (p' + t)(1 - p'), critical-state line q' = M (p' + t)), {}: "
+               "M = {:.4f}, t = {:.4f}, critical state at (p', q') = ({:.4f}, {:.4f}), rms of the radial misses {:.3g} "
+               "over {} points\n",
+               what, c.m, c.t, c.peak_p(), c.peak_q(), c.rms, c.points);
   };
   std::vector<double> levels;
   for (const FailurePoint& f : points)
     if (levels.empty() || levels.back() != f.consolidation) levels.push_back(f.consolidation);
+  // Each sample's own fit at a level: the sample-to-sample scatter of M and t.
+  const auto per_sample = [&](double level) {
+    std::vector<double> m, t;
+    for (const RunAnalysis& r : runs) {
+      std::vector<FailurePoint> own;
+      for (const FailurePoint& f : failure_points(r.probes))
+        if (f.consolidation == level) own.push_back(f);
+      const CamClayFit c = fit_cam_clay(own);
+      if (c.points > 0) m.push_back(c.m), t.push_back(c.t);
+    }
+    if (m.size() < 2) return;
+    const auto [mm, sm] = mean_and_deviation(m);
+    const auto [tm, st] = mean_and_deviation(t);
+    fmt::print("    the {} samples' own fits: M = {:.4f} +- {:.4f}, t = {:.4f} +- {:.4f} (mean +- standard deviation)\n",
+               m.size(), mm, sm, tm, st);
+  };
   for (double level : levels) {
     std::vector<FailurePoint> at;
     for (const FailurePoint& f : points)
       if (f.consolidation == level) at.push_back(f);
     print_fit(fmt::format("p_c = {:.4g}", level * reduced), at);
+    per_sample(level);
   }
   if (levels.size() > 1) print_fit("every level together", points);
 }

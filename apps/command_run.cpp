@@ -112,12 +112,27 @@ void print_plan(const Scene& s, const std::vector<SampleId>& samples) {
                           s.sample.agitate_rotation ? "translation and rotation" : "translation only");
     if (t == SampleType::cohesionless)
       start = s.sample.gas_v0 > 0 ? fmt::format(" (a gas, V0 = {} a / T0)", s.sample.gas_v0) : " (from rest)";
-    fmt::print("  {}: {} states: {} ... {}{}\n", sample_type_name(t), plan.size(),
+    fmt::print("  {}: {}{} states: {} ... {}{}\n", sample_type_name(t),
+               s.path.type == PathSpec::Type::none ? "" : "up to ", plan.size(),
                plan[first_program_stage(plan)].label, plan.back().label, start);
   }
   fmt::print("  program: {} = {:.4g} to {:.4g}, {} steps per decade{}, budget {} T0 per state\n", s.pressure_name(),
              s.reduced_pressure(s.program.pressure), s.reduced_pressure(s.program.max_pressure),
              s.program.steps_per_decade, s.program.decompress ? ", then back down" : "", s.program.max_time);
+  if (s.path.type != PathSpec::Type::none) {
+    const PathSpec& path = s.path;
+    std::string from = "from the program's last state";
+    if (!path.at.empty()) {
+      from = fmt::format("from the compression states at {} =", s.pressure_name());
+      for (double p : path.at) from += fmt::format(" {:.4g}", s.reduced_pressure(p));
+    }
+    std::string directions;
+    if (path.type == PathSpec::Type::probe)
+      for (double theta : path.directions) directions += fmt::format("{}{:g}", directions.empty() ? ", directions " : " ", theta);
+    fmt::print("  path: {} {}{}{}, {:g} p0 a state to {:g} p0; failed past a strain of {:g}\n", path_type_name(path.type),
+               from, path.ocr > 1 ? fmt::format(" unloaded to OCR {:g}", path.ocr) : "", directions, path.step, path.max,
+               path.failure_strain);
+  }
   fmt::print("  numerics: dt = {:.4g} ({} sqrt(m_min/K_N); stability estimate {:.3g}), I_a = {}, skin {} a\n",
              s.time_step(), s.numerics.dt_fraction, stable_dt_fraction(s.material, s.grains), s.numerics.inertia_number,
              s.numerics.skin);

@@ -387,60 +387,94 @@ def failure_brackets(run):
     return out
 
 
+def surface_radius(m, t, s, theta):
+    """Distance from (s, 0) along theta (degrees) to the modified Cam-clay surface of a normally
+    consolidated sample: the ellipse q^2 = m^2 (p + t)(1 - p) below its top p = (1 - t) / 2, the
+    critical-state line q = m (p + t) above; inf where the ray never meets it. Broadcasts."""
+    c, sn = np.cos(np.radians(theta)), np.abs(np.sin(np.radians(theta)))
+    top = 0.5 * (1 - t)
+    a, b, d = sn * sn + m * m * c * c, m * m * c * (1 - 2 * s - t), m * m * (s + t) * (1 - s)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        r_ellipse = (b + np.sqrt(b * b + 4 * a * d)) / (2 * a)
+        on_ellipse = (r_ellipse >= 0) & (s + r_ellipse * c <= top)
+        slope = sn - m * c
+        r_line = np.where(slope > 0, m * (s + t) / slope, np.inf)
+        on_line = (r_line >= 0) & (s + r_line * c >= top)
+    return np.where(on_ellipse, r_ellipse, np.where(on_line, r_line, np.inf))
+
+
 def cam_clay(points):
-    """Least squares of q'^2 = M^2 (p' + t)(1 - p') over points (p', q') below p' = 1: (M, t, rms)."""
-    pts = np.array([(p, q) for p, q in points if p < 1])
+    """(M, t, rms): least squares of the failure points' distances from their start against
+    surface_radius, on a grid of 0.01 then of 1e-4 about its best; None for fewer than 2 points.
+    points: rows (p', q', theta, s)."""
+    pts = np.asarray(points, dtype=float)
     if len(pts) < 2:
         return None
-    p, q = pts[:, 0], pts[:, 1]
-    (a, b), *_ = np.linalg.lstsq(np.column_stack([p * (1 - p), 1 - p]), q * q, rcond=None)
-    if not a > 0:
+    measured = np.hypot(pts[:, 0] - pts[:, 3], pts[:, 1])
+
+    def best(ms, ts):
+        mm, tt = np.meshgrid(ms, ts, indexing="ij")
+        misses = surface_radius(mm[..., None], tt[..., None], pts[:, 3], pts[:, 2]) - measured
+        cost = np.sum(misses ** 2, axis=-1)
+        k = np.unravel_index(np.argmin(cost), cost.shape)
+        return mm[k], tt[k], cost[k]
+    m, t, cost = best(np.arange(0.01, 4.0 + 1e-9, 0.01), np.arange(0.0, 4.0 + 1e-9, 0.01))
+    if not np.isfinite(cost):
         return None
-    ellipse = np.sqrt(np.clip(a * p * (1 - p) + b * (1 - p), 0, None))
-    return np.sqrt(a), b / a, float(np.sqrt(np.mean((np.abs(q) - ellipse) ** 2)))
+    m, t, cost = best(np.arange(max(m - 0.01, 1e-4), m + 0.01 + 1e-9, 1e-4), np.arange(max(t - 0.01, 0), t + 0.01 + 1e-9, 1e-4))
+    return m, t, float(np.sqrt(cost / len(pts)))
+
+
+def draw_surface(ax, fit, style, colour, label):
+    m, t, rms = fit
+    top = 0.5 * (1 - t)
+    x = np.linspace(-t, top, 200)
+    y = m * np.sqrt(np.clip((x + t) * (1 - x), 0, None))
+    x_line = np.linspace(top, ax.get_xlim()[1], 50)
+    ax.plot(np.concatenate([x, x_line]), np.concatenate([y, m * (x_line + t)]), style, color=colour,
+            label=f"{label}: M = {m:.3f}, t = {t:.3f}, rms {rms:.2g}")
+    ax.plot(np.linspace(top, 1, 50), m * np.sqrt(np.clip((np.linspace(top, 1, 50) + t) * (1 - np.linspace(top, 1, 50)), 0, None)),
+            style, color=colour, alpha=0.35)
 
 
 def plot_yield_surface(runs):
     groups = {}
     for run in runs:
         for pc, theta, p, q, half in failure_brackets(run):
-            groups.setdefault((round(pc, 12), theta), []).append((p / pc, q / pc, half / pc))
+            groups.setdefault((round(pc, 12), theta, 1.0 / run.ocr), []).append((p / pc, q / pc, half / pc))
     if not groups:
         raise Skip("no failed probe direction (no [path] of type \"probe\", or none failed)")
-    levels = sorted({pc for pc, _ in groups})
+    levels = sorted({pc for pc, _, _ in groups})
     reduced = runs[0].reduced
-    fig, ax = plt.subplots(figsize=(6.4, 4.8))
-    means = {}
+    fig, ax = plt.subplots(figsize=(7.2, 5.4))
+    rows = {}
     for k, pc in enumerate(levels):
         pts = []
-        for (level, theta), members in sorted(groups.items()):
+        for (level, theta, start), members in sorted(groups.items()):
             if level != pc:
                 continue
             v = np.array(members)
             error = v[:, :2].std(axis=0, ddof=1) / np.sqrt(len(v)) if len(v) > 1 else np.zeros(2)
-            pts.append((*v[:, :2].mean(axis=0), *error))
-        pts = np.array(pts)
-        means[pc] = pts
+            pts.append((*v[:, :2].mean(axis=0), *error, theta, start))
+        rows[pc] = np.array(pts)
         name = f"$p_c$ = {pc:.4g}" if not np.isfinite(reduced) else f"${pressure_tex(runs[0])}_c$ = {pc * reduced:.4g}"
-        ax.errorbar(pts[:, 0], pts[:, 1], xerr=pts[:, 2], yerr=pts[:, 3], fmt=FILE_MARKERS[k % len(FILE_MARKERS)],
-                    capsize=3, label=f"{name}: failure points")
-        fit = cam_clay(pts[:, :2])
-        if fit:
-            m, t, rms = fit
-            x = np.linspace(-t, 1, 200)
-            ax.plot(x, m * np.sqrt(np.clip((x + t) * (1 - x), 0, None)), ":", color=f"C{k}",
-                    label=f"{name}: M = {m:.3f}, t = {t:.3f}, rms {rms:.2g}")
-    if len(levels) > 1:
-        fit = cam_clay(np.concatenate([means[pc][:, :2] for pc in levels]))
-        if fit:
-            m, t, rms = fit
-            x = np.linspace(-t, 1, 200)
-            ax.plot(x, m * np.sqrt(np.clip((x + t) * (1 - x), 0, None)), "-", color="k",
-                    label=f"all levels: M = {m:.3f}, t = {t:.3f}, rms {rms:.2g}")
+        ax.errorbar(rows[pc][:, 0], rows[pc][:, 1], xerr=rows[pc][:, 2], yerr=rows[pc][:, 3],
+                    fmt=FILE_MARKERS[k % len(FILE_MARKERS)], color=f"C{k}", capsize=3, label=f"{name}: failure points")
     ax.axhline(0, color="0.5", lw=0.8)
+    ax.plot([1], [0], "k+", ms=10)
+    ax.set_xlim(min(-0.2, ax.get_xlim()[0]), max(1.2, ax.get_xlim()[1]))
+    for k, pc in enumerate(levels):
+        fit = cam_clay(rows[pc][:, [0, 1, 4, 5]])
+        if fit:
+            draw_surface(ax, fit, ":", f"C{k}", "fit" if len(levels) == 1 else f"fit at level {k + 1}")
+    if len(levels) > 1:
+        fit = cam_clay(np.concatenate([rows[pc][:, [0, 1, 4, 5]] for pc in levels]))
+        if fit:
+            draw_surface(ax, fit, "-", "k", "all levels")
     ax.set(xlabel=r"$p / p_c$", ylabel=r"$q / p_c$",
-           title=r"modified Cam-clay: $q'^2 = M^2 (p' + t)(1 - p')$")
-    ax.legend(loc="best")
+           title="failure points and the modified Cam-clay surface\n"
+                 r"ellipse $q'^2 = M^2 (p' + t)(1 - p')$, critical-state line $q' = M (p' + t)$")
+    ax.legend(loc="best", fontsize=8)
     return fig
 
 

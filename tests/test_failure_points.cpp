@@ -66,25 +66,48 @@ TEST(FailurePoints, MeansAndStandardErrorsOverSamplesNormalisedByTheConsolidatio
   EXPECT_NEAR(f[0].bracket, 0.1 / 4.0, 1e-12);
 }
 
-TEST(FailurePoints, CamClayFitRecoversTheEllipseThroughItsPoints) {
+TEST(FailurePoints, TheSurfaceIsTheEllipseOnTheDrySideAndTheCriticalStateLineOnTheWetSide) {
   const double m = 0.7, t = 0.15;
+  EXPECT_NEAR(radius_to_surface(m, t, 1.0, 180), 1.15, 1e-12);     // tension: p' = -t
+  EXPECT_NEAR(radius_to_surface(m, t, 1.0, 90), m * 1.15, 1e-12);  // q' = M (1 + t) at p' = 1
+  EXPECT_NEAR(radius_to_surface(m, t, 0.5, 180), 0.65, 1e-12);     // overconsolidated: from p' = 1/2
+  // 150 degrees meets the ellipse on the dry side: (p', q') on it, below the top.
+  const double r = radius_to_surface(m, t, 1.0, 150);
+  const double p = 1 + r * std::cos(150 * kPi / 180), q = r * std::sin(150 * kPi / 180);
+  EXPECT_LT(p, 0.5 * (1 - t));
+  EXPECT_NEAR(q * q, m * m * (p + t) * (1 - p), 1e-12);
+  // 60 degrees, steeper than the line from (1, 0), meets the critical-state line.
+  const double r60 = radius_to_surface(m, t, 1.0, 60);
+  EXPECT_NEAR(r60 * std::sin(kPi / 3), m * (1 + r60 * std::cos(kPi / 3) + t), 1e-12);
+  // 20 degrees is shallower than the line (tan 20 < 0.7): it compresses on without failing.
+  EXPECT_FALSE(std::isfinite(radius_to_surface(m, t, 1.0, 20)));
+}
+
+TEST(FailurePoints, CamClayFitRecoversTheSurfaceThroughItsPoints) {
+  const double m = 0.62, t = 0.37;
   std::vector<FailurePoint> points;
-  for (double p : {-0.1, 0.1, 0.3, 0.5, 0.8}) {
+  for (double theta : {45.0, 60.0, 90.0, 120.0, 150.0, 180.0}) {
     FailurePoint f;
     f.failed = f.samples = 3;
-    f.p = p;
-    f.q = m * std::sqrt((p + t) * (1 - p));
+    f.theta = theta;
+    const double r = radius_to_surface(m, t, 1.0, theta);
+    f.p = 1 + r * std::cos(theta * kPi / 180);
+    f.q = r * std::sin(theta * kPi / 180);
     points.push_back(f);
   }
-  const CamClayFit c = fit_cam_clay(points);
-  EXPECT_EQ(c.points, 5);
-  EXPECT_NEAR(c.m, m, 1e-12);
-  EXPECT_NEAR(c.t, t, 1e-12);
-  EXPECT_LT(c.rms, 1e-12);
-  EXPECT_NEAR(c.peak_p(), 0.425, 1e-12);
-  // Points off the ellipse: a fit error of their size.
-  points[2].q *= 1.1;
-  EXPECT_GT(fit_cam_clay(points).rms, 1e-3);
+  const CamClayFit fit = fit_cam_clay(points);
+  EXPECT_EQ(fit.points, 6);
+  EXPECT_NEAR(fit.m, m, 2e-4);
+  EXPECT_NEAR(fit.t, t, 2e-4);
+  EXPECT_LT(fit.rms, 1e-3);
+  EXPECT_NEAR(fit.peak_p(), 0.315, 2e-4);
+  // A point off the surface: a fit error of its size.
+  points[3].q *= 1.2;
+  points[3].p -= 0.05;
+  EXPECT_GT(fit_cam_clay(points).rms, 5e-3);
+  // One point cannot fix two parameters.
+  points.resize(1);
+  EXPECT_EQ(fit_cam_clay(points).points, 0);
 }
 
 }  // namespace

@@ -1,7 +1,5 @@
 #include "host/analysis/failure_points.hpp"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -11,6 +9,8 @@
 
 namespace cohdem {
 namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
 // The imposed (p, q) of a path state; a probe imposes sigma_11 and sigma_22.
 std::pair<double, double> imposed_pq(const PathPoint& q) {
@@ -63,6 +63,7 @@ std::vector<FailurePoint> failure_points(const std::vector<ProbeDirection>& dire
     f.consolidation = members.front()->consolidation;
     f.theta = key.second;
     f.samples = int(members.size());
+    f.start = members.front()->p0 / f.consolidation;
     std::vector<double> p, q, bracket;
     for (const ProbeDirection* d : members) {
       if (!d->failed) continue;
@@ -87,36 +88,63 @@ std::vector<FailurePoint> failure_points(const std::vector<ProbeDirection>& dire
   return out;
 }
 
+double radius_to_surface(double m, double t, double s, double theta) {
+  const double c = std::cos(theta * kDegree), sn = std::abs(std::sin(theta * kDegree));
+  const double top = 0.5 * (1 - t);
+  // The ellipse, q^2 = m^2 (s + t + r c)(1 - s - r c): a r^2 - b r - d = 0.
+  const double a = sn * sn + m * m * c * c, b = m * m * c * (1 - 2 * s - t), d = m * m * (s + t) * (1 - s);
+  if (a > 0 && b * b + 4 * a * d >= 0) {
+    const double r = (b + std::sqrt(b * b + 4 * a * d)) / (2 * a);
+    if (r >= 0 && s + r * c <= top) return r;
+  }
+  // The critical-state line, q = m (p + t), on the wet side.
+  const double slope = sn - m * c;
+  if (slope > 0) {
+    const double r = m * (s + t) / slope;
+    if (r >= 0 && s + r * c >= top) return r;
+  }
+  return HUGE_VAL;
+}
+
+namespace {
+
+// The sum of squared radial misses of the points for (m, t); HUGE_VAL when one is never met.
+double radial_misses(const std::vector<const FailurePoint*>& used, double m, double t) {
+  double sum = 0;
+  for (const FailurePoint* f : used) {
+    const double model = radius_to_surface(m, t, f->start, f->theta);
+    if (!std::isfinite(model)) return HUGE_VAL;
+    const double d = std::hypot(f->p - f->start, f->q) - model;
+    sum += d * d;
+  }
+  return sum;
+}
+
+}  // namespace
+
 CamClayFit fit_cam_clay(const std::vector<FailurePoint>& points) {
   CamClayFit fit;
   std::vector<const FailurePoint*> used;
   for (const FailurePoint& f : points)
-    if (f.failed > 0 && f.p < 1) used.push_back(&f);  // beyond p_c the ellipse has no branch
+    if (f.failed > 0) used.push_back(&f);
+  if (used.size() < 2) return fit;
+  // M in (0, 4], t in [0, 4]: a grid of 0.01, then one of 1e-4 about its best.
+  double best = HUGE_VAL, m_best = 0, t_best = 0;
+  const auto search = [&](double m0, double m1, double t0, double t1, double h) {
+    for (double m = m0; m <= m1 + 1e-12; m += h)
+      for (double t = t0; t <= t1 + 1e-12; t += h) {
+        if (m <= 0 || t < 0) continue;
+        const double e = radial_misses(used, m, t);
+        if (e < best) best = e, m_best = m, t_best = t;
+      }
+  };
+  search(0.01, 4, 0, 4, 0.01);
+  if (!std::isfinite(best)) return fit;
+  search(m_best - 0.01, m_best + 0.01, t_best - 0.01, t_best + 0.01, 1e-4);
   fit.points = int(used.size());
-  if (fit.points < 2) return fit;
-  // q'^2 = A p'(1 - p') + B (1 - p'), A = M^2, B = M^2 t.
-  Eigen::MatrixXd design(fit.points, 2);
-  Eigen::VectorXd rhs(fit.points);
-  for (int k = 0; k < fit.points; ++k) {
-    const double p = used[k]->p, q = used[k]->q;
-    design(k, 0) = p * (1 - p);
-    design(k, 1) = 1 - p;
-    rhs(k) = q * q;
-  }
-  const Eigen::Vector2d ab = design.colPivHouseholderQr().solve(rhs);
-  if (!(ab(0) > 0)) {  // no ellipse opens upwards through these points
-    fit.points = 0;
-    return fit;
-  }
-  fit.m = std::sqrt(ab(0));
-  fit.t = ab(1) / ab(0);
-  double sum = 0;
-  for (const FailurePoint* f : used) {
-    const double e2 = ab(0) * f->p * (1 - f->p) + ab(1) * (1 - f->p);
-    const double d = std::abs(f->q) - std::sqrt(std::max(0.0, e2));
-    sum += d * d;
-  }
-  fit.rms = std::sqrt(sum / fit.points);
+  fit.m = m_best;
+  fit.t = t_best;
+  fit.rms = std::sqrt(best / fit.points);
   return fit;
 }
 

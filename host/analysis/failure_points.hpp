@@ -1,7 +1,7 @@
 #pragma once
 // The failure points of yield-surface probes ([path] type "probe", docs/SCENES.md): in each
 // direction of a probe, the failure stress lies between the last state held and the state that
-// failed; over samples, their means and errors; and the modified Cam-clay ellipse fitted to them,
+// failed; over samples, their means and errors; and the modified Cam-clay surface fitted to them,
 // normalised by the consolidation pressure (docs/NUMERICS.md, "Yield-surface probes").
 #include <vector>
 
@@ -33,18 +33,29 @@ struct FailurePoint {
   double p = 0, q = 0;                // mean failure point over the failed ones, / p_c
   double p_error = 0, q_error = 0;    // standard error of the mean over samples (0 for one)
   double bracket = 0;                 // the mean half-bracket, / p_c: the resolution of `step`
+  double start = 1;                   // the probe's start p0 / p_c = 1 / OCR
 };
 std::vector<FailurePoint> failure_points(const std::vector<ProbeDirection>& directions);
 
-// The modified Cam-clay ellipse with a tensile intercept, in p' = p / p_c, q' = q / p_c:
-// q'^2 = M^2 (p' + t)(1 - p'), through the consolidation point (1, 0) and the tensile (-t, 0).
-// Linear least squares in (M^2, M^2 t) over the points' q'^2.
+// The modified Cam-clay surface of a normally consolidated sample with a tensile intercept, in
+// p' = p / p_c, q' = q / p_c: the yield ellipse q'^2 = M^2 (p' + t)(1 - p') through the
+// consolidation point (1, 0) and the tensile one (-t, 0), which a probe meets on its dry side
+// (p' below the top, (1 - t) / 2), where the sample softens and fails as it yields; and the
+// critical-state line q' = M (p' + t), through the top, where a probe that compresses the sample
+// (hardening it) fails. A probe from (s, 0), s = 1 / OCR, in direction theta meets it at a
+// distance r(theta; M, t) (radius_to_surface); M and t minimise the squared differences of the
+// failure points' distances from that (a grid, then a finer one about its best), and the fit
+// error is their rms (docs/NUMERICS.md, "Yield-surface probes").
 struct CamClayFit {
   int points = 0;
-  double m = 0, t = 0;  // the critical-state slope M = q'/p' at the top, the tensile intercept t
-  double rms = 0;       // rms of q' - q'_ellipse(p') over the points
-  double peak_p() const { return 0.5 * (1 - t); }  // where q' peaks: the critical state
+  double m = 0, t = 0;  // the critical-state slope M, the tensile intercept t
+  double rms = 0;       // rms over the points of their distance from the start less r(theta)
+  double peak_p() const { return 0.5 * (1 - t); }  // the critical state, where the ellipse peaks
+  double peak_q() const { return 0.5 * m * (1 + t); }
 };
+// The distance from (s, 0) to the surface along theta (degrees, q >= 0 for theta in [0, 180]);
+// infinite where the ray never meets it (a compression steeper than the critical-state line).
+double radius_to_surface(double m, double t, double s, double theta);
 CamClayFit fit_cam_clay(const std::vector<FailurePoint>& points);
 
 }  // namespace cohdem
