@@ -164,6 +164,7 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
   };
   SystemState state;
   int next = 0;
+  int state_stage = -1;  // the stage the state in memory closed
   bool file_exists = std::filesystem::exists(path);
   if (file_exists) {
     if (RunFile::scene_text(path) != scene.text)
@@ -173,7 +174,9 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       StateRecord last = RunFile::read_state(path, out.states - 1);
       // State k closes stage k, except past a failed path state, whose path's other stages are
       // never run: there the stages go on at the path's end.
-      const bool in_place = last.stage == out.states - 1 || (last.stage > out.states - 1 && last.stage < int(plan.size()) && plan[last.stage].on_path);
+      const bool in_place =
+          last.stage == out.states - 1 ||
+          (last.stage > out.states - 1 && last.stage < int(plan.size()) && plan[last.stage].on_path);
       if (last.stage < 0 || last.stage >= int(plan.size()) || !in_place)
         throw std::runtime_error(
             fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
@@ -189,18 +192,23 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
         return out;
       }
       next = next_stage(plan, last);
+      state_stage = last.stage;
       state = std::move(last.state);
     }
   }
-  // The stage the state in memory closed: a probe direction starts again from an earlier state,
-  // read back from the run file (the same bits as when it was saved).
-  int state_stage = next - 1;
   for (int k = next; k < int(plan.size());) {
     const Stage& stage = plan[k];
+    // A probe direction, or the program after a path, starts again from an earlier state, read
+    // back from the run file (the same bits as when it was saved).
     if (stage.from >= 0 && stage.from != state_stage) {
       const std::vector<StateRecord> records = RunFile::read_records(path);
+      int found = -1;
       for (int j = 0; j < int(records.size()); ++j)
-        if (records[j].stage == stage.from) state = RunFile::read_state(path, j).state;
+        if (records[j].stage == stage.from) found = j;
+      if (found < 0)
+        throw std::runtime_error(fmt::format("{}: no state closes stage {} ({}), which stage {} ({}) starts from",
+                                             path, stage.from, plan[stage.from].label, k, stage.label));
+      state = RunFile::read_state(path, found).state;
       state_stage = stage.from;
     }
     const auto report = [&](StageProgress& p) {
