@@ -41,7 +41,11 @@ std::string errors_from(int replicates, const char* what) {
 }
 
 void print_run(const std::string& path, const RunAnalysis& a) {
-  fmt::print("{}: {} equilibrium states\n", path, a.states.size());
+  fmt::print("{}: {} equilibrium states{}\n", path, a.states.size(),
+             a.sheared_skipped > 0 ? fmt::format(" ({} more of a sheared cell not analysed: the density field of a "
+                                                 "sheared cell is not measured yet)",
+                                                 a.sheared_skipped)
+                                   : "");
   fmt::print(
       "{:>5} {:<26} {:>9} {:>7} {:>6} {:>6} {:>6} {:>6} {:>5} {:>6} {:>6} {:>6} {:>9} {:>9} {:>15} {:>7} {:>13} "
       "{:>11} {:>7} {:>6} {:>6} {:>6} {:>6}\n",

@@ -23,11 +23,13 @@ class ModuliObserver : public StateObserver {
   }
 };
 
-// [output] render: the force network of every saved state, RUN_00012.png beside the run file.
+// [output] render: the force network of every saved state, RUN_00012.png beside the run file
+// (but those of a sheared cell).
 class PictureObserver : public StateObserver {
  public:
   std::string name() const override { return "pictures"; }
   void after_save(const SavedState& s) override {
+    if (is_sheared(s.record.state.cell)) return;  // not drawn yet (system_state.hpp): no picture, no stop
     PictureRequest picture;
     picture.style.width_px = s.scene.output.render_width;
     write_state_picture(s.run_file, s.scene, s.index, s.record, picture, numbered_picture(s.run_file, s.index));

@@ -10,6 +10,8 @@
 #include <filesystem>
 
 #include "host/dynamics/cell_control.hpp"
+#include "host/io/file_errors.hpp"
+#include "host/io/lammps_data_file.hpp"
 #include "host/io/run_file.hpp"
 #include "host/protocol/loading_program.hpp"
 #include "host/protocol/sample_run.hpp"
@@ -222,6 +224,27 @@ TEST_F(PathRuns, ConstantPStatesReachTheirImposedStresses) {
   // A deviator shortens the cell along the major stress.
   EXPECT_LT(st[3].state.cell.length[1] / st[3].state.cell.length[0],
             st[1].state.cell.length[1] / st[1].state.cell.length[0]);
+}
+
+// A simple shear tilts the cell at its imposed shear stress; what lays states out in a rectangle
+// refuses such a state by name rather than write it wrongly.
+TEST_F(PathRuns, SimpleShearHoldsItsShearStressInATiltedCell) {
+  Scene s = scene_with_path("type = \"simple_shear\"\nstep = 0.1\nmax = 0.2\n");
+  const std::string path = file(s, "simple_shear");
+  ASSERT_TRUE(run_sample(s, SampleId{SampleType::cohesionless, 1}, {}).complete);
+  const std::vector<StateRecord> st = states(path);
+  ASSERT_EQ(st.size(), 4u);
+  const double tol = s.equilibrium.stress * s.force_scale(10.0) / s.grains.d_max;
+  for (int k = 2; k < 4; ++k) {
+    ASSERT_TRUE(st[k].equilibrated) << st[k].label;
+    EXPECT_NEAR(0.5 * (st[k].state.stress[0][1] + st[k].state.stress[1][0]), 10.0 * 0.1 * (k - 1), 2 * tol);
+    EXPECT_NEAR(st[k].state.stress[1][1], 10.0, 2 * tol);
+    EXPECT_EQ(st[k].state.cell.length[0], st[1].state.cell.length[0]);  // no lateral strain
+    EXPECT_TRUE(is_sheared(st[k].state.cell));
+  }
+  EXPECT_LT(std::abs(st[2].state.cell.tilt), std::abs(st[3].state.cell.tilt));
+  EXPECT_THROW(write_lammps_data((dir_ / "sheared.data").string(), st[3].state, "sheared"), InputFileError);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "sheared.data"));
 }
 
 // A deviator past the strength of a frictional packing (q / p = 0.9 with mu = 0.5) cannot be held:

@@ -35,7 +35,9 @@ RunAnalysis analyze_run(const std::string& path, bool write, const AnalysisOverr
   bool has_previous = false;
   for (int k = 0; k < n; ++k) {
     StateRecord r = RunFile::read_state(path, k);
-    if (r.criteria.all()) {
+    if (r.criteria.all() && is_sheared(r.state.cell)) {
+      ++out.sheared_skipped;
+    } else if (r.criteria.all()) {
       const StateAnalysis a =
           analyze_state(r.state, has_previous ? &previous.state : nullptr, analysis_settings(scene, r.state.pressure));
       // The compression branch with P > 0: the consolidation curve.

@@ -21,6 +21,9 @@ struct RunAnalysis {
   std::string pressure_name;
   double reduced_per_absolute = 1;     // the reduced pressure of a unit absolute one (P* = a P / F0, ...)
   std::vector<ProbeDirection> probes;  // a yield-surface probe's directions ([path] type "probe")
+  // Equilibrium states of a sheared cell, not analysed: the density field lays a state out in a
+  // rectangle (system_state.hpp, is_sheared).
+  int sheared_skipped = 0;
 };
 
 // The analysis settings of a scene (mesh, histogram bins, tolerances).

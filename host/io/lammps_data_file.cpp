@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "host/io/file_errors.hpp"
 #include "host/io/text_output.hpp"
 
 namespace cohdem {
@@ -218,6 +219,9 @@ double lammps_sphere_density(double mass, double diameter) {
 }
 
 void write_lammps_data(const std::string& path, const SystemState& state, const std::string& title) {
+  if (is_sheared(state.cell))
+    throw InputFileError(path + ": the state has a sheared cell (tilt " + std::to_string(state.cell.tilt) +
+                         "): a LAMMPS data file of a sheared (triclinic) cell is not written yet");
   const ParticleSnapshot& p = state.particles;
   const double l1 = state.cell.length[0], l2 = state.cell.length[1];
   TextOutput(path).write([&](std::FILE* f) {

@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include "host/io/file_errors.hpp"
 #include "host/io/run_file.hpp"
 #include "host/io/text_output.hpp"
 
@@ -12,6 +13,10 @@ void write_lammps_dump(const std::string& run_path, const std::string& dump_path
   TextOutput(dump_path).write([&](std::FILE* f) {
     for (int k = 0; k < states; ++k) {
       const StateRecord r = RunFile::read_state(run_path, k);
+      if (is_sheared(r.state.cell))
+        throw InputFileError(fmt::format("{}: state {} ({}) has a sheared cell (tilt {:.4g}): the LAMMPS dump of a "
+                                         "sheared (triclinic) cell is not written yet",
+                                         run_path, k, r.label, r.state.cell.tilt));
       const ParticleSnapshot& p = r.state.particles;
       const double l1 = r.state.cell.length[0], l2 = r.state.cell.length[1];
       // ITEM: TIME is what `dump_modify time yes` writes; OVITO reads it as the frame's Time.

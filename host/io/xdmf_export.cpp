@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "host/io/file_errors.hpp"
 #include "host/io/run_file.hpp"
 #include "host/io/text_output.hpp"
 
@@ -91,6 +92,9 @@ struct StateShape {
 };
 
 StateShape shape_of(const StateRecord& r) {
+  if (is_sheared(r.state.cell))
+    throw InputFileError("state " + r.label + " has a sheared cell (tilt " + std::to_string(r.state.cell.tilt) +
+                         "): the XDMF export lays states out in a rectangle and does not export sheared ones yet");
   return {r.state.time,
           r.label,
           {r.state.cell.length[0], r.state.cell.length[1]},

@@ -26,6 +26,10 @@ double write_state_picture(const std::string& run_file, const Scene& scene, int 
 
 double write_state_picture(const std::string& run_file, const Scene& scene, int index, const StateRecord& r,
                            PictureRequest request, const std::string& png) {
+  if (is_sheared(r.state.cell))
+    throw InputFileError(fmt::format("{}: state {} ({}) has a sheared cell (tilt {:.4g}): pictures of a sheared "
+                                     "cell are not drawn yet",
+                                     run_file, index, r.label, r.state.cell.tilt));
   pictures::NetworkStyle& style = request.style;
   if (style.zero_force == 0) style.zero_force = scene.zero_force(r.state.pressure);
   const double p_star = scene.reduced_pressure(r.state.pressure);

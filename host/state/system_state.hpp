@@ -16,6 +16,11 @@ struct CellState {
   double shear_rate = 0.0;      // (dh/dt h^-1)_12
 };
 
+// A cell with a tilt or a shear rate (a simple-shear path's states). The pictures, the XDMF and
+// LAMMPS exports and the density field still lay a state out in a rectangle: they refuse a
+// sheared one by name rather than place its disks wrongly.
+inline bool is_sheared(const CellState& c) { return c.tilt != 0.0 || c.shear_rate != 0.0; }
+
 // The cell as the kernels see it (shape, rates) from its state.
 inline PeriodicCell periodic_cell_of(const CellState& cell) {
   PeriodicCell c;
