@@ -151,6 +151,18 @@ TEST(PathPlan, PathsAtSeveralConsolidationPressuresLeaveTheCompressionToGoOn) {
   EXPECT_NEAR(plan[8].scale_pressure, 5e-4 * s.material.k_n, 1e-9);
 }
 
+// Levels past the grid's last step map to the top state, whose path is planned once.
+TEST(PathPlan, LevelsBetweenTheLastStepAndTheTopShareTheTopsPath) {
+  const Scene s = parse_scene(
+      "[material]\nF0 = 0\n[program]\nP_over_KN = 1e-5\nP_over_KN_max = 1.2e-3\nsteps_per_decade = 1\n"
+      "[path]\ntype = \"probe\"\nat = [1e-3, 1.1e-3]\nstep = 1\nmax = 1\ndirections = [90]\n",
+      "top.toml");
+  const std::vector<Stage> plan = sample_plan(s, SampleType::cohesionless);
+  ASSERT_EQ(plan.size(), 5u);  // fluid, 1e-5, 1e-4, 1e-3 (the top state), one probe state
+  EXPECT_EQ(plan[4].from, 3);
+  EXPECT_EQ(plan[4].branch, Branch::probe);
+}
+
 TEST(PathScene, BadPathsAreRefusedNamingTheKey) {
   const std::pair<const char*, const char*> bad[] = {
       {"step = 0.1\n", "path.type"},

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "host/protocol/stress_path.hpp"
-
 #include <cmath>
+
+#include "host/protocol/stress_path.hpp"
 
 namespace cohdem {
 namespace {
@@ -108,10 +108,11 @@ std::vector<Stage> sample_plan(const Scene& scene, SampleType type) {
     }
     path_if_at(p);
   }
-  // A level between the last step and the nominal top (a grid that stops short of it): the top.
+  // A level between the last step and the nominal top (a grid that stops short of it): the top,
+  // unless a path from the top is planned already (resume_from is still set: nothing followed it).
   if (has_path && next_at < at.size()) {
     next_at = at.size();
-    path_from_here();
+    if (resume_from < 0) path_from_here();
   }
   if (prog.decompress && !up.empty()) {
     for (double q : falling(prog.pressure, up.back(), prog.steps_per_decade, prog.decompression_steps_per_decade))
