@@ -122,7 +122,7 @@ def read_run(path):
 
 def probe_point(g):
     """path_point (docs/FILE_FORMAT.md): x, theta, p0, sigma_11, sigma_22, sigma_12, mask, strain, failed."""
-    x, theta, p0, s11, s22, _, _, _, failed = (float(v) for v in g.attrs["path_point"])
+    _, theta, p0, s11, s22, _, _, _, failed = (float(v) for v in g.attrs["path_point"])
     return p0, theta, s11, s22, failed != 0
 
 
@@ -426,15 +426,19 @@ def cam_clay(points):
 
 
 def draw_surface(ax, fit, style, colour, label):
+    """The failure surface (the ellipse left of its top, the critical-state line right of it),
+    and, faint, the rest of the yield ellipse down to the consolidation point."""
     m, t, rms = fit
     top = 0.5 * (1 - t)
+
+    def ellipse(x):
+        return m * np.sqrt(np.clip((x + t) * (1 - x), 0, None))
     x = np.linspace(-t, top, 200)
-    y = m * np.sqrt(np.clip((x + t) * (1 - x), 0, None))
     x_line = np.linspace(top, ax.get_xlim()[1], 50)
-    ax.plot(np.concatenate([x, x_line]), np.concatenate([y, m * (x_line + t)]), style, color=colour,
+    ax.plot(np.concatenate([x, x_line]), np.concatenate([ellipse(x), m * (x_line + t)]), style, color=colour,
             label=f"{label}: M = {m:.3f}, t = {t:.3f}, rms {rms:.2g}")
-    ax.plot(np.linspace(top, 1, 50), m * np.sqrt(np.clip((np.linspace(top, 1, 50) + t) * (1 - np.linspace(top, 1, 50)), 0, None)),
-            style, color=colour, alpha=0.35)
+    x_rest = np.linspace(top, 1, 50)
+    ax.plot(x_rest, ellipse(x_rest), style, color=colour, alpha=0.35)
 
 
 def plot_yield_surface(runs):
