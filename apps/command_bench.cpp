@@ -24,6 +24,7 @@
 #include "exit_status.hpp"
 #include "kernels/dem_core.hpp"
 #include "kernels/spatial_order.hpp"
+#include "kernels/team_steps.hpp"
 
 namespace cohdem::app {
 namespace {
@@ -58,21 +59,69 @@ int run_child(const BenchOptions& o) {
     }
     DemCore::step_together(requests);
   };
-  for (int k = 0; k < 500; ++k) step_all();  // warm-up
+  const bool team = o.child_path == "team";
+  // `steps` steps of each sample, on the path measured: the team path launches up to
+  // kTeamLaunchSteps of them at a time (the default check interval), in a fixed cell.
+  constexpr int kTeamLaunchSteps = 100;
+  const auto run_steps = [&](int steps) {
+    if (!team) {
+      for (int k = 0; k < steps; ++k) step_all();
+      return;
+    }
+    std::vector<int> left(cores.size(), steps);
+    std::vector<TeamRequest> launch;
+    std::vector<int> member;
+    for (;;) {
+      launch.clear();
+      member.clear();
+      for (size_t b = 0; b < cores.size(); ++b) {
+        if (left[b] == 0) continue;
+        TeamRequest q;
+        q.core = cores[b].get();
+        q.dt = dt;
+        q.max_steps = std::min(left[b], kTeamLaunchSteps);
+        q.control = CellControlSettings::fixed();
+        q.cell.length[0] = cell.length[0];
+        q.cell.length[1] = cell.length[1];
+        launch.push_back(q);
+        member.push_back(int(b));
+      }
+      if (launch.empty()) return;
+      DemCore::step_in_teams(launch);
+      for (size_t q = 0; q < launch.size(); ++q) {
+        left[member[q]] -= launch[q].steps_done;
+        if (launch[q].stop == TeamStop::kRebuild) {  // rebuilt and finished on the device-wide path
+          std::vector<StepRequest> one(1);
+          one[0].core = launch[q].core;
+          one[0].dt = dt;
+          one[0].mid = launch[q].mid;
+          one[0].after = launch[q].after;
+          one[0].drifted = true;
+          one[0].max_displacement = launch[q].max_displacement;
+          DemCore::step_together(one);
+          requests[member[q]].totals = one[0].totals;
+          --left[member[q]];
+        } else {
+          requests[member[q]].totals = launch[q].totals;
+        }
+      }
+    }
+  };
+  run_steps(500);  // warm-up
   const DemCore& first = *cores.front();
   const int builds_before = first.neighbor_list().builds();
   std::vector<double> blocks;
   for (int r = 0; r < o.repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    for (int k = 0; k < o.steps; ++k) step_all();
+    run_steps(o.steps);
     Kokkos::fence();
     blocks.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   std::sort(blocks.begin(), blocks.end());
   const double best = blocks.front(), median = blocks[blocks.size() / 2];
   const double steps = double(o.child_n) * o.child_batch * o.steps;
-  std::printf("RESULT %s %d %d %d %d %.6f %.6e %.6e %d %.4f %d\n", o.child_state.c_str(), o.child_n, o.child_batch,
-              ExecSpace().concurrency(), o.steps, best, steps / best, steps / median,
+  std::printf("RESULT %s %s %d %d %d %d %.6f %.6e %.6e %d %.4f %d\n", o.child_path.c_str(), o.child_state.c_str(),
+              o.child_n, o.child_batch, ExecSpace().concurrency(), o.steps, best, steps / best, steps / median,
               first.neighbor_list().builds() - builds_before, 2.0 * requests.front().totals.touching / o.child_n,
               first.contacts().size());
   return kExitSuccess;
@@ -82,42 +131,48 @@ int run_child(const BenchOptions& o) {
 int run_children(const BenchOptions& o, const std::string& self) {
   fmt::print(
       "cohdem bench: {} steps per measurement, best of {} (and median), dt = 0.05 sqrt(m_min/K_N), "
-      "skin 0.1 a, local damping {}, backend {}, pair loop {}\n",
+      "skin 0.1 a, local damping {}, backend {}, pair loop {}; path team: up to 100 steps per launch\n",
       o.steps, o.repeats, o.local_damping, ExecSpace::name(),
       pair_lanes_available() && !o.scalar_pairs ? "AVX-512 (8 lanes)" : "scalar");
-  fmt::print("{:>11} {:>6} {:>5} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "workload", "N", "batch", "threads",
-             "seconds", "particle-steps/s", "median", "rebuilds", "z", "pairs");
-  std::map<std::pair<std::string, int>, std::map<int, double>> rate;            // batch 1, by threads
-  std::map<std::tuple<std::string, int, int>, std::map<int, double>> by_batch;  // by batch
+  fmt::print("{:>6} {:>11} {:>6} {:>5} {:>7} {:>9} {:>15} {:>9} {:>9} {:>7} {:>8}\n", "path", "workload", "N", "batch",
+             "threads", "seconds", "particle-steps/s", "median", "rebuilds", "z", "pairs");
+  // Keyed by path and workload: batch 1 by threads, and by batch.
+  std::map<std::tuple<std::string, std::string, int>, std::map<int, double>> rate;
+  std::map<std::tuple<std::string, std::string, int, int>, std::map<int, double>> by_batch;
+  std::map<std::tuple<std::string, int, int, int>, std::map<std::string, double>> by_path;
   for (const std::string& state : o.states) {
     for (const int n : o.sizes) {
       for (const int batch : o.batches) {
         for (const int th : o.thread_counts) {
-          std::string cmd = fmt::format(
-              "'{}' --threads {} bench --child --child-n {} --child-state {} --child-batch {} --steps {} --repeats {} "
-              "--local-damping {}",
-              self, th, n, state, batch, o.steps, o.repeats, o.local_damping);
-          cmd += fmt::format(" --data '{}'", o.data_dir);
-          if (o.scalar_pairs) cmd += " --scalar-pairs";
-          FILE* pipe = popen(cmd.c_str(), "r");
-          if (!pipe) throw std::runtime_error("cannot start " + cmd);
-          char buf[512];
-          std::string result;
-          while (std::fgets(buf, sizeof buf, pipe)) {
-            if (std::string(buf).rfind("RESULT", 0) == 0) result = buf;
+          for (const std::string& path : o.paths) {
+            std::string cmd = fmt::format(
+                "'{}' --threads {} bench --child --child-n {} --child-state {} --child-batch {} --steps {} --repeats "
+                "{} "
+                "--local-damping {} --child-path {}",
+                self, th, n, state, batch, o.steps, o.repeats, o.local_damping, path);
+            cmd += fmt::format(" --data '{}'", o.data_dir);
+            if (o.scalar_pairs) cmd += " --scalar-pairs";
+            FILE* pipe = popen(cmd.c_str(), "r");
+            if (!pipe) throw std::runtime_error("cannot start " + cmd);
+            char buf[512];
+            std::string result;
+            while (std::fgets(buf, sizeof buf, pipe)) {
+              if (std::string(buf).rfind("RESULT", 0) == 0) result = buf;
+            }
+            const int rc = pclose(pipe);
+            if (rc != 0 || result.empty()) throw std::runtime_error("measurement failed: " + cmd);
+            std::istringstream in(result.substr(7));
+            std::string pa, st;
+            int nn, bb, threads, steps, rebuilds, pairs;
+            double seconds, ps, median, z;
+            in >> pa >> st >> nn >> bb >> threads >> steps >> seconds >> ps >> median >> rebuilds >> z >> pairs;
+            if (bb == 1) rate[{path, state, n}][threads] = ps;
+            by_batch[{path, state, n, threads}][bb] = ps;
+            by_path[{state, n, bb, threads}][path] = ps;
+            fmt::print("{:>6} {:>11} {:>6} {:>5} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", pa, st, nn,
+                       bb, threads, seconds, ps, median, rebuilds, z, pairs);
+            std::fflush(stdout);
           }
-          const int rc = pclose(pipe);
-          if (rc != 0 || result.empty()) throw std::runtime_error("measurement failed: " + cmd);
-          std::istringstream in(result.substr(7));
-          std::string st;
-          int nn, bb, threads, steps, rebuilds, pairs;
-          double seconds, ps, median, z;
-          in >> st >> nn >> bb >> threads >> steps >> seconds >> ps >> median >> rebuilds >> z >> pairs;
-          if (bb == 1) rate[{state, n}][threads] = ps;
-          by_batch[{state, n, threads}][bb] = ps;
-          fmt::print("{:>11} {:>6} {:>5} {:>7} {:>9.3f} {:>15.4g} {:>9.4g} {:>9} {:>7.3f} {:>8}\n", st, nn, bb, threads,
-                     seconds, ps, median, rebuilds, z, pairs);
-          std::fflush(stdout);
         }
       }
     }
@@ -126,14 +181,19 @@ int run_children(const BenchOptions& o, const std::string& self) {
     if (rates.size() < 2 || !rates.count(1)) continue;
     std::string line;
     for (const auto& [b, ps] : rates) line += fmt::format(" B = {}: {:.2f}x", b, ps / rates.at(1));
-    fmt::print("batch throughput over B = 1 {:>11} N = {:>6}, {} thread(s):{}\n", std::get<0>(key), std::get<1>(key),
-               std::get<2>(key), line);
+    fmt::print("batch throughput over B = 1, {:>6} {:>11} N = {:>6}, {} thread(s):{}\n", std::get<0>(key),
+               std::get<1>(key), std::get<2>(key), std::get<3>(key), line);
   }
   for (const auto& [key, by_threads] : rate) {
     if (by_threads.count(1) && by_threads.count(2)) {
-      fmt::print("2-thread efficiency {:>11} N = {:>6}: {:.1f}%\n", key.first, key.second,
-                 100.0 * by_threads.at(2) / (2.0 * by_threads.at(1)));
+      fmt::print("2-thread speed-up {:>6} {:>11} N = {:>6}: {:.2f}x\n", std::get<0>(key), std::get<1>(key),
+                 std::get<2>(key), by_threads.at(2) / by_threads.at(1));
     }
+  }
+  for (const auto& [key, paths] : by_path) {
+    if (paths.count("team") && paths.count("device"))
+      fmt::print("team path over device-wide {:>11} N = {:>6}, B = {}, {} thread(s): {:.2f}x\n", std::get<0>(key),
+                 std::get<1>(key), std::get<2>(key), std::get<3>(key), paths.at("team") / paths.at("device"));
   }
   return kExitSuccess;
 }
@@ -156,6 +216,10 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
   add_list_option(cmd, "--states", o->states, "comma-separated workloads: A, A-cohesive, B-cohesive",
                   CLI::IsMember(workload_names()));
   add_list_option(cmd, "--thread-counts", o->thread_counts, "comma-separated thread counts", whole_in(1, kMaxThreads));
+  add_list_option(cmd, "--paths", o->paths,
+                  "comma-separated stepping paths: team (many steps per launch, a team of threads per sample), "
+                  "device (the device-wide kernels, a launch per phase of each step)",
+                  CLI::IsMember({"team", "device"}));
   add_list_option(cmd, "--batch", o->batches,
                   "comma-separated numbers of samples stepped together (copies of the state, their kernels in "
                   "shared launches)",
@@ -190,6 +254,7 @@ Subcommand add_bench_command(CLI::App& app, const GlobalOptions& global, const s
   // Child mode, for the measurements run_children starts.
   CLI::Option* child_n = cmd->add_option("--child-n", o->child_n)->group("")->check(size);
   cmd->add_option("--child-batch", o->child_batch)->group("")->check(whole_in(1, 1024));
+  cmd->add_option("--child-path", o->child_path)->group("")->check(CLI::IsMember({"team", "device"}));
   CLI::Option* child_state =
       cmd->add_option("--child-state", o->child_state)->group("")->check(CLI::IsMember(workload_names()));
   cmd->add_flag("--child", o->child, "internal: one measurement in this process")

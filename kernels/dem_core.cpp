@@ -9,14 +9,11 @@
 namespace cohdem {
 namespace {
 
-const std::vector<bool> kPairIsMax(kPairSlots, false);
-// The particle columns taken as maxima; all others are sums.
-std::vector<bool> particle_max_columns() {
-  std::vector<bool> is_max(kParticleSlots, false);
-  is_max[kMaxForce2] = is_max[kMaxTorque] = is_max[kMaxDisplacement2] = true;
-  return is_max;
+// The largest displacement since the last build, of the kick-and-drift's chunk partials.
+double max_displacement_of(const PartialsView& particle_partials) {
+  const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particle_partials);
+  return std::sqrt(combined_column(h, kMaxDisplacement2, true));
 }
-const std::vector<bool> kParticleIsMax = particle_max_columns();
 
 }  // namespace
 
@@ -73,6 +70,7 @@ void DemCore::step_together(std::vector<StepRequest>& requests) {
   std::vector<KickAndDriftKernel> drifts;
   std::vector<int> chunks;
   for (const StepRequest& r : requests) {
+    if (r.drifted) continue;
     DemCore& c = *r.core;
     c.ensure_partials();
     Vec2View s_ref = c.neighbors_.reference_position();
@@ -84,13 +82,13 @@ void DemCore::step_together(std::vector<StepRequest>& requests) {
         kick_and_drift_kernel(c.particles_, r.dt, r.mid, r.after, s_ref, c.local_damping_, c.particle_partials_));
     chunks.push_back(chunk_count(c.particles_.size()));
   }
-  launch_batched("cohdem::kick_and_drift", drifts, chunks);
+  if (!drifts.empty()) launch_batched("cohdem::kick_and_drift", drifts, chunks);
 
   std::vector<ForceRequest> forces;
   for (StepRequest& r : requests) {
     DemCore& c = *r.core;
     const double max_displacement =
-        c.list_valid_ ? std::sqrt(combine_partials(c.particle_partials_, kParticleIsMax)[kMaxDisplacement2]) : 0.0;
+        r.drifted ? r.max_displacement : c.list_valid_ ? max_displacement_of(c.particle_partials_) : 0.0;
     forces.push_back({&c, r.dt, r.after, r.mid, max_displacement, &r.totals, &r.error});
   }
   forces_and_kick(forces, /*kick=*/true);
@@ -159,32 +157,9 @@ void DemCore::forces_and_kick(const std::vector<ForceRequest>& all, bool kick) {
 }
 
 StepTotals DemCore::read_totals() const {
-  StepTotals t;
-  if (contacts_.size() > 0) {
-    const std::vector<double> pairs = combine_partials(pair_partials_, kPairIsMax);
-    t.interacting = int(pairs[kInteracting]);
-    t.touching = int(pairs[kTouching]);
-  }
-  const std::vector<double> parts = combine_partials(particle_partials_, kParticleIsMax);
-  t.kinetic_translation = parts[kKineticTranslation];
-  t.kinetic_rotation = parts[kKineticRotation];
-  t.free_rotation = parts[kFreeRotation];
-  t.virial[0][0] = parts[kVirialXX];
-  t.virial[0][1] = parts[kVirialXY];
-  t.virial[1][0] = parts[kVirialYX];
-  t.virial[1][1] = parts[kVirialYY];
-  t.viscous[0][0] = parts[kViscousXX];
-  t.viscous[0][1] = t.viscous[1][0] = parts[kViscousXY];
-  t.viscous[1][1] = parts[kViscousYY];
-  t.viscous[0][2] = t.viscous[2][0] = parts[kViscousXXShear];
-  t.viscous[1][2] = t.viscous[2][1] = parts[kViscousYYShear];
-  t.viscous[2][2] = parts[kViscousXY];
-  t.max_force = std::sqrt(parts[kMaxForce2]);
-  t.max_torque = parts[kMaxTorque];
-  t.momentum[0] = parts[kMomentumX];
-  t.momentum[1] = parts[kMomentumY];
-  t.mass = parts[kMass];
-  return t;
+  const auto pairs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pair_partials_);
+  const auto particles = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particle_partials_);
+  return totals_of_partials(pairs, contacts_.size() > 0, particles);
 }
 
 }  // namespace cohdem

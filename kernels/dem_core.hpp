@@ -10,27 +10,12 @@
 #include "pair_forces.hpp"
 #include "snapshot.hpp"
 #include "static_balance.hpp"
+#include "step_totals.hpp"
 
 namespace cohdem {
 
-// Deterministic totals of one force evaluation (and of the kick that follows it).
-struct StepTotals {
-  double virial[2][2] = {{0, 0}, {0, 0}};  // sum over pairs of F_ij^a r_ij^b
-  // How the virial answers a change of the cell's rates within a step, through the normal
-  // dashpots of the contacts: over the components c = (xx, yy, xy) of the virial and the rates
-  // d = (e1, e2, shear) of PeriodicCell, d virial_c / d rate_d = -viscous[c][d], the sum over
-  // contacts of alpha_N q_c q_d / |r|^2 with q = (r_x^2, r_y^2, r_x r_y), a symmetric matrix
-  // (host/dynamics/cell_control.hpp treats it implicitly).
-  double viscous[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double kinetic_translation = 0.0, kinetic_rotation = 0.0;
-  double free_rotation = 0.0;  // rotational energy of disks without any interacting pair
-  double max_force = 0.0, max_torque = 0.0;
-  double momentum[2] = {0.0, 0.0}, mass = 0.0;  // after the kick, relative to the affine flow
-  int interacting = 0;                          // pairs with h < D0 (contacts and distant attractions)
-  int touching = 0;                             // contacts, h < 0
-};
-
 class DemCore;
+struct TeamRequest;
 
 // One sample's step in a batch (DemCore::step_together): the arguments of DemCore::step, and the
 // totals it returns.
@@ -39,6 +24,11 @@ struct StepRequest {
   double dt = 0.0;
   PeriodicCell mid, after;
   StepTotals totals;
+  // Set when the first half-kick and drift of this step were done already (by the team path,
+  // which hands a step over where the neighbor list must be rebuilt: team_steps.hpp), with the
+  // largest displacement since the last build they found.
+  bool drifted = false;
+  double max_displacement = 0.0;
   // Set when this sample's step failed (a neighbor rebuild in a cell too small: CellTooSmall);
   // the others of the batch go on. Its state is then that of a step cut short.
   std::exception_ptr error;
@@ -79,6 +69,13 @@ class DemCore {
   // neighbor rebuild is still one sample's own). step() is the batch of one.
   static void step_together(std::vector<StepRequest>& requests);
 
+  // Several steps of each sample, a team of threads per sample in one launch (team_steps.hpp):
+  // the states and totals bitwise those of as many step() calls with the cell control of each
+  // request, on CPU backends.
+  static void step_in_teams(std::vector<TeamRequest>& requests);
+  // Whether the neighbor list is built: the team path steps only from a built list.
+  bool list_valid() const { return list_valid_; }
+
   // The cell re-mapped from tilt t to t - k L1 (the same images: host/dynamics/simulation.cpp):
   // each disk's reduced x becomes s_x + k s_y, folded. The next step rebuilds the neighbor list,
   // carrying every pair's history (its nearest image is the same pair of disks).
@@ -101,6 +98,8 @@ class DemCore {
   static void forces_and_kick(const std::vector<ForceRequest>& requests, bool kick);
   void rebuild_if_needed(double max_displacement, const PeriodicCell& cell);
   StepTotals read_totals() const;
+  template <class Law>
+  friend struct TeamLaunch;
   void ensure_partials();
 
   ContactParams params_;

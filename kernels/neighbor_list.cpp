@@ -1,5 +1,9 @@
 #include "neighbor_list.hpp"
 
+#if !defined(COHDEM_SERIAL_INLINE)
+#include "rebuild_test.hpp"
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -136,15 +140,7 @@ struct NeighborStencil {
 }  // namespace
 
 bool NeighborList::needs_rebuild(double max_displacement, const PeriodicCell& cell) const {
-  if (builds_ == 0) return true;
-  double strain = 0.0;
-  for (int a = 0; a < 2; ++a) {
-    strain = std::max(strain, std::abs(cell.length[a] / cell_ref_.length[a] - 1.0));
-  }
-  // A change of tilt moves r_x by (d tilt / L2) r_y, on top of the stretches.
-  if (cell.tilt != cell_ref_.tilt) strain += std::abs(cell.tilt - cell_ref_.tilt) / cell.length[1];
-  const double cutoff = settings_.d_max + settings_.range + settings_.skin;
-  return 2.0 * max_displacement + strain * cutoff > settings_.skin;
+  return builds_ == 0 || rebuild_needed(max_displacement, cell, cell_ref_, cutoff(), settings_.skin);
 }
 
 void NeighborList::build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous,

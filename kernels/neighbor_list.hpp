@@ -8,6 +8,7 @@
 #include "contacts.hpp"
 #include "particles.hpp"
 #include "periodic_cell.hpp"
+#include "serial_shared.hpp"
 
 namespace cohdem {
 
@@ -38,8 +39,11 @@ class NeighborList {
   Vec2View reference_position() const { return s_ref_; }
   const PeriodicCell& reference_cell() const { return cell_ref_; }
 
-  // True when the list may be missing a pair: 2 max_displacement + strain * cutoff > skin.
+  // True when the list may be missing a pair: 2 max_displacement + strain * cutoff > skin
+  // (rebuild_needed), or when it was never built.
   bool needs_rebuild(double max_displacement, const PeriodicCell& cell) const;
+  // The largest listed distance between centers: the largest diameter, the range and the skin.
+  double cutoff() const { return settings_.d_max + settings_.range + settings_.skin; }
 
   int builds() const { return builds_; }
 
@@ -51,7 +55,17 @@ class NeighborList {
   int builds_ = 0;
 };
 
+// Whether pairs may have come into range since the build at `reference`: twice the largest
+// displacement since then, plus the separations' growth by the cell's strain over the cutoff,
+// exceeds the skin. Shared by both stepping paths (serial_shared.hpp).
+COHDEM_SERIAL bool rebuild_needed(double max_displacement, const PeriodicCell& cell, const PeriodicCell& reference,
+                                  double cutoff, double skin);
+
 // Reference implementation for tests: all pairs i < j with gap below range + skin, sorted.
 void build_pairs_brute_force(const Particles& particles, const PeriodicCell& cell, double cutoff_gap, Contacts& out);
 
 }  // namespace cohdem
+
+#if defined(COHDEM_SERIAL_INLINE)
+#include "rebuild_test.hpp"
+#endif

@@ -21,42 +21,25 @@ void compute_pair_forces(const ContactParams& params, const Particles& particles
   compute_pair_forces(params, {PairJob{&particles, &contacts, cell, dt, pair_partials}}, loop);
 }
 
-void compute_pair_forces(const ContactParams& params, const std::vector<PairJob>& jobs, PairLoop loop) {
+bool pair_lanes_for(const PairJob& job, PairLoop loop) {
   const bool lanes = loop == PairLoop::kBest && pair_lanes_available();
-  for (const PairJob& job : jobs) {
-    // The lane loop addresses rows through raw pointers: they must be unpadded.
-    if (lanes && (job.particles->kinematics().stride(0) != KinematicsColumn::kCount ||
-                  job.contacts->pair_force().stride(0) != 2 || job.contacts->separation().stride(0) != 2)) {
-      throw std::logic_error("compute_pair_forces: padded kinematics or pair rows");
-    }
+  if (lanes && (job.particles->kinematics().stride(0) != KinematicsColumn::kCount ||
+                job.contacts->pair_force().stride(0) != 2 || job.contacts->separation().stride(0) != 2)) {
+    throw std::logic_error("compute_pair_forces: padded kinematics or pair rows");
   }
+  return lanes;
+}
+
+void compute_pair_forces(const ContactParams& params, const std::vector<PairJob>& jobs, PairLoop loop) {
+  std::vector<bool> lanes;
+  for (const PairJob& job : jobs) lanes.push_back(pair_lanes_for(job, loop));
   with_contact_law(params, [&](auto law) {
     using Law = decltype(law);
     std::vector<PairForceKernel<Law>> kernels;
     std::vector<int> chunks;
-    for (const PairJob& job : jobs) {
-      const Contacts& c = *job.contacts;
-      kernels.push_back(PairForceKernel<Law>{law,
-                                             job.cell,
-                                             job.dt,
-                                             job.particles->kinematics(),
-                                             c.first_index(),
-                                             c.second_index(),
-                                             c.tangential_force(),
-                                             c.rolling_moment(),
-                                             c.normal_force(),
-                                             c.torque_on_first(),
-                                             c.torque_on_second(),
-                                             c.dashpot(),
-                                             c.tangential_dashpot(),
-                                             c.rolling_dashpot(),
-                                             c.pair_force(),
-                                             c.separation(),
-                                             c.state(),
-                                             job.pair_partials,
-                                             c.size(),
-                                             lanes});
-      chunks.push_back(chunk_count(c.size()));
+    for (size_t k = 0; k < jobs.size(); ++k) {
+      kernels.push_back(pair_force_kernel(law, jobs[k], lanes[k]));
+      chunks.push_back(chunk_count(jobs[k].contacts->size()));
     }
     launch_batched("cohdem::pair_forces", kernels, chunks);
   });

@@ -135,4 +135,34 @@ struct PairForceKernel {
   }
 };
 
+// Whether `job` runs the eight-lane loop under `loop`; throws std::logic_error where its rows
+// are padded (the lane loop addresses them through raw pointers).
+bool pair_lanes_for(const PairJob& job, PairLoop loop);
+
+// The pair kernel of one sample's job.
+template <class Law>
+PairForceKernel<Law> pair_force_kernel(const Law& law, const PairJob& job, bool lanes) {
+  const Contacts& c = *job.contacts;
+  return PairForceKernel<Law>{law,
+                              job.cell,
+                              job.dt,
+                              job.particles->kinematics(),
+                              c.first_index(),
+                              c.second_index(),
+                              c.tangential_force(),
+                              c.rolling_moment(),
+                              c.normal_force(),
+                              c.torque_on_first(),
+                              c.torque_on_second(),
+                              c.dashpot(),
+                              c.tangential_dashpot(),
+                              c.rolling_dashpot(),
+                              c.pair_force(),
+                              c.separation(),
+                              c.state(),
+                              job.pair_partials,
+                              c.size(),
+                              lanes};
+}
+
 }  // namespace cohdem

@@ -69,6 +69,7 @@ cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_io c
 # Host-layer tests.
 cohdem_add_test(test_stress_control SOURCES test_stress_control.cpp LIBS cohdem_protocol)
 cohdem_add_test(test_lockstep SOURCES test_lockstep.cpp LIBS cohdem_protocol)
+cohdem_add_test(test_team_steps SOURCES test_team_steps.cpp LIBS cohdem_protocol)
 cohdem_add_test(test_remaining_estimate SOURCES test_remaining_estimate.cpp LIBS cohdem_protocol)
 cohdem_add_test(test_equilibrium_criterion SOURCES test_equilibrium_criterion.cpp LIBS cohdem_dynamics)
 cohdem_add_test(test_damping_gate SOURCES test_damping_gate.cpp LIBS cohdem_dynamics)

@@ -12,6 +12,9 @@ struct BenchOptions {
   std::vector<std::string> states{"A", "A-cohesive", "B-cohesive"};  // workloads.hpp
   std::vector<int> thread_counts{1, 2};
   std::vector<int> batches{1};  // samples stepped together (copies of the state), per measurement
+  // Stepping paths (kernels/team_steps.hpp): "team", many steps per launch, and "device", the
+  // device-wide kernels, a launch per phase of each step.
+  std::vector<std::string> paths{"team"};
   int steps = 20000;
   double local_damping = 0.0;  // lambda of the kicks (the shipped scenes relax with 0.3)
   int repeats = 1;             // timed blocks of `steps` per measurement: the fastest and the median
@@ -26,6 +29,7 @@ struct BenchOptions {
   int child_n = 0;
   int child_batch = 1;
   std::string child_state;
+  std::string child_path = "team";
 };
 
 // `cohdem bench --moduli` (moduli_bench.cpp) and `--render` (render_bench.cpp); exit status 0.

@@ -14,38 +14,10 @@
 // over the stress-controlled components per half-kick, docs/NUMERICS.md "Stress control"),
 // which is stable for any mass and has the massless cell as its limit.
 #include "host/state/system_state.hpp"
+#include "kernels/cell_motion.hpp"  // CellControlSettings, StressResponse, the integration
 #include "kernels/periodic_cell.hpp"
 
 namespace cohdem {
-
-// The cell's controlled components, in Voigt order.
-enum CellComponent { kCell11, kCell22, kCell12, kCellComponents };
-
-struct CellControlSettings {
-  enum class Control { rate, stress };
-  Control control[kCellComponents] = {Control::rate, Control::rate, Control::rate};
-  double stress[kCellComponents] = {0.0, 0.0, 0.0};  // imposed sigma_c, where stress-controlled
-  double rate[kCellComponents] = {0.0, 0.0, 0.0};    // prescribed e_c, where rate-controlled
-  double mass = 1.0;                                 // M
-  double damping = 0.0;                              // c, rate of the optional viscous term
-  double max_strain_rate = 1e300;                    // eps_dot_max
-
-  // A cell at rest (every component at rate 0).
-  static CellControlSettings fixed() { return {}; }
-  // sigma_11 = sigma_22 = P, no shear: the isotropic program's control.
-  static CellControlSettings isotropic(double pressure);
-  bool stress_controlled(int c) const { return control[c] == Control::stress; }
-  // True with `pressure` set when the normal components are both imposed at one stress and the
-  // shear is held: the isotropic control.
-  bool isotropic_pressure(double& pressure) const;
-};
-
-// How the stress of the last force evaluation depends on the rates it was taken with:
-// A sigma_c = virial_c, d virial_c / d e_d = -viscous[c][d] (StepTotals::viscous).
-struct StressResponse {
-  double viscous[kCellComponents][kCellComponents] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-  double rate[kCellComponents] = {0, 0, 0};  // the rates of that evaluation
-};
 
 class CellControl {
  public:
@@ -60,12 +32,7 @@ class CellControl {
   void end_step(CellState& cell, const double stress[2][2], const StressResponse& response, double dt) const;
 
  private:
-  void half_kick(CellState& cell, const double stress[2][2], const StressResponse& response, double dt) const;
   CellControlSettings settings_;
 };
-
-// The rates e_c of a cell state, and the stress component sigma_c (the symmetric part for 12).
-double cell_rate(const CellState& cell, int component);
-double stress_component(const double stress[2][2], int component);
 
 }  // namespace cohdem

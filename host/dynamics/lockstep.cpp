@@ -85,12 +85,17 @@ void Lockstep::step_until_finished(SteppingTask& task) {
   }
 }
 
+// Each round steps every waiting task: those the team path can take, several steps each in one
+// team launch (kernels/team_steps.hpp), the others one step each in the device-wide launches.
 void Lockstep::step_waiting_tasks() {
   std::vector<StepRequest> requests;
-  std::vector<int> stepped;
+  std::vector<TeamRequest> team_requests;
+  std::vector<int> stepped, team_stepped;
   for (;;) {
     requests.clear();
+    team_requests.clear();
     stepped.clear();
+    team_stepped.clear();
     if (stop_requested() != 0) {  // every waiting task ends here, each job to handle it
       for (size_t k = 0; k < members_.size(); ++k) {
         Member& m = *members_[k];
@@ -105,28 +110,44 @@ void Lockstep::step_waiting_tasks() {
       }
     }
     for (size_t k = 0; k < members_.size(); ++k) {
-      if (members_[k]->task == nullptr) continue;
-      stepped.push_back(int(k));
-      requests.push_back(members_[k]->task->simulation().begin_step());
+      SteppingTask* task = members_[k]->task;
+      if (task == nullptr) continue;
+      if (const long long steps = task->simulation().team_steps_for(*task); steps > 0) {
+        team_stepped.push_back(int(k));
+        team_requests.push_back(task->simulation().begin_team_steps(steps));
+      } else {
+        stepped.push_back(int(k));
+        requests.push_back(task->simulation().begin_step());
+      }
     }
-    if (requests.empty()) return;  // every job has ended
-    DemCore::step_together(requests);
+    if (requests.empty() && team_requests.empty()) return;  // every job has ended
+    if (!team_requests.empty()) DemCore::step_in_teams(team_requests);
+    if (!requests.empty()) DemCore::step_together(requests);
     ++batched_steps_;
-    sample_steps_ += (long long)requests.size();
-    for (size_t q = 0; q < requests.size(); ++q) {
-      Member& m = *members_[stepped[q]];
+    // The samples' own work, each job resumed once its task has ended.
+    const auto after = [&](int member, const std::function<long long()>& finish_steps) {
+      Member& m = *members_[member];
       try {
-        if (requests[q].error) std::rethrow_exception(requests[q].error);
-        m.task->simulation().end_step(requests[q].totals);
-        m.task->after_step();
+        const long long steps = finish_steps();
+        sample_steps_ += steps;
+        m.task->after_steps(steps);
       } catch (...) {
         m.task_error = std::current_exception();
       }
       if (m.task_error || m.task->finished()) {
         m.task = nullptr;
-        resume(stepped[q]);  // the job goes on to its next task, or ends
+        resume(member);  // the job goes on to its next task, or ends
       }
-    }
+    };
+    for (size_t q = 0; q < team_requests.size(); ++q)
+      after(team_stepped[q],
+            [&] { return members_[team_stepped[q]]->task->simulation().end_team_steps(team_requests[q]); });
+    for (size_t q = 0; q < requests.size(); ++q)
+      after(stepped[q], [&]() -> long long {
+        if (requests[q].error) std::rethrow_exception(requests[q].error);
+        members_[stepped[q]]->task->simulation().end_step(requests[q].totals);
+        return 1;
+      });
   }
 }
 

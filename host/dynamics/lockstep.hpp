@@ -36,7 +36,8 @@ class Lockstep {
   // Rethrows what stepping it threw (a numerical failure of this sample).
   void step_until_finished(SteppingTask& task);
 
-  // Steps taken together so far, and the samples' steps they carried.
+  // Rounds of launches so far (each carries one step of each device-wide sample, and several
+  // of each team-path sample), and the samples' steps they carried.
   long long batched_steps() const { return batched_steps_; }
   long long sample_steps() const { return sample_steps_; }
 

@@ -1,5 +1,6 @@
 #include "host/dynamics/relaxation.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "host/dynamics/remaining_time.hpp"
@@ -23,9 +24,15 @@ Relaxation::Relaxation(Simulation& simulation, const EquilibriumCriterion& crite
       start_(Clock::now()),
       last_report_(start_) {}
 
-void Relaxation::after_step() {
+long long Relaxation::steps_ahead() const {
+  return std::min(max_steps_ - done_, check_every_ - simulation_.step_ % check_every_);
+}
+
+void Relaxation::after_steps(long long steps) {
   Simulation& sim = simulation_;
-  const long long k = done_++;
+  const long long first = done_;
+  done_ += steps;
+  const long long k = done_ - 1;  // the last step's index
   if (sim.step_ % check_every_ == 0) {
     sim.core_.set_local_damping(sim.gate_.update(sim.time_, sim.totals_.touching, sim.totals_.interacting));
     result_.last_check = sim.check(criterion_);
@@ -41,7 +48,8 @@ void Relaxation::after_step() {
       }
     }
   }
-  if (on_progress_ && (k & 255) == 0) {
+  const long long every = 256;  // steps between looks at the clock
+  if (on_progress_ && (first + every - 1) / every * every <= k) {
     const auto now = Clock::now();
     if (std::chrono::duration<double>(now - last_report_).count() >= progress_seconds_) {
       last_report_ = now;

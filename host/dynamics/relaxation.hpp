@@ -17,7 +17,9 @@ class Relaxation : public SteppingTask {
   bool finished() const override {
     return result_.equilibrated || result_.strain_exceeded || done_ >= max_steps_;
   }
-  void after_step() override;
+  // Up to the next equilibrium check (every check_every steps of the global count), within the budget.
+  long long steps_ahead() const override;
+  void after_steps(long long steps) override;
   RelaxResult result();  // once finished: the last check, the simulated and wall time
 
  private:

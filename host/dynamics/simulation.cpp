@@ -172,9 +172,67 @@ void Simulation::run(SteppingTask& task) {
   if (lockstep_) return lockstep_->step_until_finished(task);
   while (!task.finished()) {
     stop_if_requested();
-    step();
-    task.after_step();
+    if (const long long steps = team_steps_for(task); steps > 0) {
+      std::vector<TeamRequest> one{begin_team_steps(steps)};
+      DemCore::step_in_teams(one);
+      task.after_steps(end_team_steps(one[0]));
+    } else {
+      step();
+      task.after_steps(1);
+    }
   }
+}
+
+long long Simulation::team_steps_for(const SteppingTask& task) const {
+  if (path_ == SteppingPath::kDeviceWide || (path_ == SteppingPath::kAuto && size() > team_path_max_disks())) return 0;
+  if (!core_.list_valid() || is_sheared(cell_) || !control_.settings().keeps_rectangle()) return 0;
+  // At most a thousand: an interruption is seen between launches.
+  return std::min({task.steps_ahead(), timeseries_every_ - step_ % timeseries_every_, 1000LL});
+}
+
+TeamRequest Simulation::begin_team_steps(long long steps) const {
+  TeamRequest q;
+  q.core = const_cast<DemCore*>(&core_);
+  q.dt = dt_;
+  q.max_steps = int(steps);
+  q.control = control_.settings();
+  q.cell = cell_;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) q.stress[a][b] = stress_[a][b];
+  q.response = response_;
+  q.time = time_;
+  q.step = step_;
+  return q;
+}
+
+long long Simulation::end_team_steps(const TeamRequest& q) {
+  cell_ = q.cell;
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) stress_[a][b] = q.stress[a][b];
+  response_ = q.response;
+  time_ = q.time;
+  step_ = q.step;
+  long long taken = q.steps_done;
+  if (taken > 0) totals_ = q.totals;
+  if (q.stop == TeamStop::kNonFinite) check_finite_step(step_, totals_, cell_, stress_, core_.particles());
+  // Only the last step of a launch can fall on a row (team_steps_for).
+  if (taken > 0 && step_ % timeseries_every_ == 0) record_row();
+  if (q.stop == TeamStop::kRebuild) {  // the step under way, drifted: rebuilt and finished here
+    std::vector<StepRequest> one(1);
+    one[0].core = &core_;
+    one[0].dt = dt_;
+    one[0].mid = last_mid_ = q.mid;
+    one[0].after = q.after;
+    one[0].drifted = true;
+    one[0].max_displacement = q.max_displacement;
+    DemCore::step_together(one);
+    if (one[0].error) std::rethrow_exception(one[0].error);
+    end_step(one[0].totals);
+    ++taken;
+    ++team_rebuilds_;
+  }
+  team_steps_ += taken;
+  return taken;
 }
 
 EquilibriumCheck Simulation::check(const EquilibriumCriterion& criterion) const {

@@ -13,6 +13,7 @@
 #include "host/state/state_record.hpp"
 #include "host/state/system_state.hpp"
 #include "kernels/dem_core.hpp"
+#include "kernels/team_steps.hpp"
 
 namespace cohdem {
 
@@ -32,6 +33,11 @@ struct Progress {
   double time, pressure, phi, kinetic_per_grain, max_force, elapsed_wall,
       budget_wall;  // budget_wall: seconds to the end of the budget at this pace
 };
+
+// Which kernels step a sample (kernels/team_steps.hpp): the team path, many steps per launch,
+// or the device-wide kernels, a launch per phase of each step. Both give the same states bit for
+// bit on CPU backends; kAuto takes the team path up to team_path_max_disks() disks.
+enum class SteppingPath { kAuto, kDeviceWide, kTeam };
 
 class Lockstep;
 class Relaxation;
@@ -58,6 +64,21 @@ class Simulation {
   // samples at once: the cell's prediction, then its correction with the new forces.
   StepRequest begin_step();
   void end_step(const StepTotals& totals);
+
+  void set_stepping_path(SteppingPath path) { path_ = path; }
+  // The steps the team path may take next for `task`, in one launch: up to the task's next own
+  // work and the next time-series row. 0 where the device-wide path takes the next step (the
+  // path asked for, a sample above the team path's size, a list not yet built, a sheared cell,
+  // whose re-mappings are the host's).
+  long long team_steps_for(const SteppingTask& task) const;
+  // The two halves of a team launch of `steps` steps (DemCore::step_in_teams): the request from
+  // this sample's state, then the state taken back. A step the team handed back (a rebuild) is
+  // finished here; a non-finite step throws NumericalFailure. Returns the steps taken.
+  TeamRequest begin_team_steps(long long steps) const;
+  long long end_team_steps(const TeamRequest& request);
+  // Steps taken so far on the team path, and those of them it handed back for a rebuild.
+  long long team_steps() const { return team_steps_; }
+  long long team_rebuilds() const { return team_rebuilds_; }
 
   // Steps taken with the other samples of `lockstep` (lockstep.hpp) from now on; nullptr: alone.
   void set_lockstep(Lockstep* lockstep) { lockstep_ = lockstep; }
@@ -105,6 +126,8 @@ class Simulation {
 
   DemCore core_;
   Lockstep* lockstep_ = nullptr;
+  SteppingPath path_ = SteppingPath::kAuto;
+  long long team_steps_ = 0, team_rebuilds_ = 0;
   DampingGate gate_;
   CellControl control_;
   CellState cell_;

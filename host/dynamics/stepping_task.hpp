@@ -13,7 +13,11 @@ class SteppingTask {
   Simulation& simulation() { return simulation_; }
 
   virtual bool finished() const = 0;  // before the first step too: a task may take none
-  virtual void after_step() = 0;      // the task's own work after each step
+  // Steps that may run before the task's own work is next due (>= 1 while not finished): the
+  // team path (kernels/team_steps.hpp) takes up to that many in one launch.
+  virtual long long steps_ahead() const = 0;
+  // The task's own work after `steps` steps (at most steps_ahead()).
+  virtual void after_steps(long long steps) = 0;
 
  protected:
   Simulation& simulation_;
@@ -24,7 +28,8 @@ class StepCount : public SteppingTask {
  public:
   StepCount(Simulation& simulation, long long steps) : SteppingTask(simulation), left_(steps) {}
   bool finished() const override { return left_ <= 0; }
-  void after_step() override { --left_; }
+  long long steps_ahead() const override { return left_; }
+  void after_steps(long long steps) override { left_ -= steps; }
 
  private:
   long long left_;
