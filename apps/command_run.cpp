@@ -310,12 +310,13 @@ struct Layout {
 // per sample").
 constexpr int kDisksPerThread = 1000;
 
-// Samples stepped together by default: on a GPU, as many as a launch takes (a sample of N = 1400
-// alone leaves most of the device idle); on CPU cores one, since worker processes use the cores
-// better there (docs/PERFORMANCE.md, "Batched samples").
+// Samples stepped together by default: on a GPU, all of them (a sample of N = 1400 alone leaves
+// most of the device idle; the team path takes any number in one launch, a thread block each:
+// kernels/team_steps.hpp); on CPU cores one, since worker processes use the cores as well there
+// (docs/PERFORMANCE.md, "Batched samples", "The team path").
 int default_batch(int samples) {
 #if defined(KOKKOS_ENABLE_CUDA)
-  return std::clamp(samples, 1, kMaxBatch);
+  return std::max(1, samples);
 #else
   (void)samples;
   return 1;
@@ -458,9 +459,8 @@ Subcommand add_run_command(CLI::App& app, const GlobalOptions& global, const Ens
                   "under MPI, per rank)")
       ->check(whole_in(1, kMaxThreads));
   cmd->add_option("--batch", o->batch,
-                  fmt::format("samples stepped together in this process, their kernels in shared launches (default: "
-                              "1 on CPU cores, up to {} on a GPU)",
-                              kMaxBatch))
+                  "samples stepped together in this process, their kernels in shared launches (default: "
+                  "1 on CPU cores, all of them on a GPU)")
       ->check(whole_in(1, 1 << 20));
   // A worker process of a campaign: not for users (no help line).
   cmd->add_option("--sample-index", o->sample_index)->check(whole_index())->group("");
