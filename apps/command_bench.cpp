@@ -181,7 +181,7 @@ int run_children(const BenchOptions& o, const std::string& self) {
     if (rates.size() < 2 || !rates.count(1)) continue;
     std::string line;
     for (const auto& [b, ps] : rates) line += fmt::format(" B = {}: {:.2f}x", b, ps / rates.at(1));
-    fmt::print("batch throughput over B = 1, {:>6} {:>11} N = {:>6}, {} thread(s):{}\n", std::get<0>(key),
+    fmt::print("batch throughput over B = 1 ({}) {:>11} N = {:>6}, {} thread(s):{}\n", std::get<0>(key),
                std::get<1>(key), std::get<2>(key), std::get<3>(key), line);
   }
   for (const auto& [key, by_threads] : rate) {

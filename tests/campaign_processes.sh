@@ -99,6 +99,7 @@ rc=$?
 set -e
 [ $rc != 0 ] || { cat killed1.log; echo "FAIL: the killed ensemble reported success"; exit 1; }
 "${mpi[@]}" "$cohdem" run killed.toml > killed2.log 2>&1 || { cat killed2.log; echo "FAIL: the resumed MPI run"; exit 1; }
-grep -q 'killed/cohesionless_s3.h5: resumed from state 0' killed2.log ||
+# Which sample the kill interrupted depends on how far each rank got before mpirun ended it.
+grep -q 'killed/cohesionless_s[1-4].h5: resumed from state 0' killed2.log ||
   { cat killed1.log killed2.log; echo "FAIL: the second run did not resume the interrupted sample"; exit 1; }
 same_as_reference killed "mpirun -np 2, killed and resumed"

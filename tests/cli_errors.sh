@@ -110,7 +110,7 @@ grep -q bench help.log || { echo "FAIL: --help lists no subcommand"; failures=$(
 grep -q ' states: ' check.log || { cat check.log; echo "FAIL: run --check printed no plan"; failures=$((failures + 1)); }
 "$cohdem" --threads 1 bench --sizes 1400 --states A --thread-counts 1 --steps 10 > bench.log 2>&1 ||
   { cat bench.log; echo "FAIL: bench"; failures=$((failures + 1)); }
-[ "$(awk '$2 == 1400 && $6 > 0' bench.log | wc -l)" = 1 ] || { cat bench.log; echo "FAIL: bench measured no row"; failures=$((failures + 1)); }
+[ "$(awk '$3 == 1400 && $7 > 0' bench.log | wc -l)" = 1 ] || { cat bench.log; echo "FAIL: bench measured no row"; failures=$((failures + 1)); }
 
 [ $failures = 0 ] || { echo "cli errors: $failures failure(s)"; exit 1; }
 echo "cli errors: ok"

@@ -12,8 +12,10 @@ trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
 cd "$work"
 
 sed -e 's/^N = 1400/N = 150/' -e 's/^P_star_max = 13.33 /P_star_max = 0.0316/' -e 's/^steps_per_decade = 8 /steps_per_decade = 2/' \
-    -e 's/^mc_sweeps = 200 /mc_sweeps = 20/' "$src/scenes/default.toml" > short.toml
-grep -q '^N = 150' short.toml && grep -q '^P_star_max = 0.0316' short.toml && grep -q '^steps_per_decade = 2' short.toml ||
+    -e 's/^mc_sweeps = 200 /mc_sweeps = 20/' -e 's/^progress_seconds = 5.0 /progress_seconds = 0.5/' \
+    "$src/scenes/default.toml" > short.toml
+grep -q '^N = 150' short.toml && grep -q '^P_star_max = 0.0316' short.toml && grep -q '^steps_per_decade = 2' short.toml &&
+  grep -q '^progress_seconds = 0.5' short.toml ||
   { echo "FAIL: could not shorten the default scene"; exit 1; }
 # Debian's python3 carries python3-h5py (scripts/setup.sh); another python3 on PATH may not.
 py=/usr/bin/python3
