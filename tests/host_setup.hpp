@@ -18,4 +18,14 @@ inline Simulation stress_controlled(const Scene& scene) {
   return sim;
 }
 
+// A few plain steps, then a relaxation under stress control at the scene's pressure, with the
+// scene's local damping (checked every 50 steps): the run the bitwise tests of the stepping
+// paths compare.
+inline RelaxResult steps_then_relaxation(Simulation& sim, const Scene& scene) {
+  sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * scene.inertial_time());
+  sim.advance(37);
+  return sim.relax(criterion_for(scene, scene.program.pressure, true), scene.program.max_time * scene.inertial_time(),
+                   50);
+}
+
 }  // namespace cohdem::test

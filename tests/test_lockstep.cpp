@@ -54,11 +54,8 @@ struct Outcome {
 Outcome run_sample(const Scene& scene, Lockstep* lockstep) {
   Simulation sim = stress_controlled(scene);
   sim.set_lockstep(lockstep);
-  sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * scene.inertial_time());
-  sim.advance(37);
   Outcome o;
-  o.result =
-      sim.relax(criterion_for(scene, scene.program.pressure, true), scene.program.max_time * scene.inertial_time(), 50);
+  o.result = steps_then_relaxation(sim, scene);
   o.state = sim.snapshot();
   return o;
 }

@@ -24,7 +24,9 @@ std::string scene_text(int law, int n, int seed) {
   std::string text = material[law % 4];
   text += "[sample]\nN = " + std::to_string(n) + "\nphi = 0.35\nseed = " + std::to_string(seed) + "\n";
   text += std::string("[program]\n") + program[law % 4] + "max_time = 6\n";
-  if (law % 2 == 1) text += "[numerics]\nlocal_damping = 0.3\nlocal_damping_settle_time = 1\n";
+  // Local damping with its gate (law 1), and from the start (law 3: the velocity removal runs).
+  if (law % 2 == 1)
+    text += "[numerics]\nlocal_damping = 0.3\nlocal_damping_settle_time = " + std::string(law % 4 == 1 ? "1" : "0") + "\n";
   return text;
 }
 
@@ -40,11 +42,8 @@ Outcome run_sample(const Scene& scene, SteppingPath path, Lockstep* lockstep = n
   Simulation sim = stress_controlled(scene);
   sim.set_stepping_path(path);
   sim.set_lockstep(lockstep);
-  sim.set_local_damping(scene.numerics.local_damping, scene.numerics.local_damping_settle_time * scene.inertial_time());
-  sim.advance(37);
   Outcome o;
-  o.result =
-      sim.relax(criterion_for(scene, scene.program.pressure, true), scene.program.max_time * scene.inertial_time(), 50);
+  o.result = steps_then_relaxation(sim, scene);
   o.state = sim.snapshot();
   o.team_steps = sim.team_steps();
   o.team_rebuilds = sim.team_rebuilds();
