@@ -91,13 +91,7 @@ int run_child(const BenchOptions& o) {
       for (size_t q = 0; q < launch.size(); ++q) {
         left[member[q]] -= launch[q].steps_done;
         if (launch[q].stop == TeamStop::kRebuild) {  // rebuilt and finished on the device-wide path
-          std::vector<StepRequest> one(1);
-          one[0].core = launch[q].core;
-          one[0].dt = dt;
-          one[0].mid = launch[q].mid;
-          one[0].after = launch[q].after;
-          one[0].drifted = true;
-          one[0].max_displacement = launch[q].max_displacement;
+          std::vector<StepRequest> one{finishing_step(launch[q])};
           DemCore::step_together(one);
           requests[member[q]].totals = one[0].totals;
           --left[member[q]];

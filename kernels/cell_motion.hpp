@@ -67,6 +67,24 @@ KOKKOS_INLINE_FUNCTION double stress_component(const double stress[2][2], int co
   return component == kCell12 ? 0.5 * (stress[0][1] + stress[1][0]) : stress[component][component];
 }
 
+// The stress of a force evaluation, virial / area of the cell `cell`.
+KOKKOS_INLINE_FUNCTION void stress_of_virial(const double virial[2][2], const CellState& cell, double stress[2][2]) {
+  const double area = cell.length[0] * cell.length[1];
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) stress[a][b] = virial[a][b] / area;
+}
+
+// The response of that stress to the rates it was evaluated at (`evaluated`'s), from the
+// dashpots' share `viscous` (StepTotals::viscous).
+KOKKOS_INLINE_FUNCTION StressResponse response_at(const double viscous[3][3], const PeriodicCell& evaluated) {
+  StressResponse r;
+  for (int c = 0; c < kCellComponents; ++c) {
+    r.rate[c] = c == kCell12 ? evaluated.shear_rate : evaluated.strain_rate[c];
+    for (int d = 0; d < kCellComponents; ++d) r.viscous[c][d] = viscous[c][d];
+  }
+  return r;
+}
+
 // One half-kick of the rates with the stress `stress` (measured with `response`), over a step dt.
 COHDEM_SERIAL void cell_half_kick(const CellControlSettings& settings, CellState& cell, const double stress[2][2],
                                   const StressResponse& response, double dt);

@@ -3,6 +3,7 @@
 // are then bitwise independent of the number of threads.
 #include <vector>
 
+#include "device_math.hpp"
 #include "kokkos_types.hpp"
 
 namespace cohdem {
@@ -35,6 +36,15 @@ enum ParticleSlot {
 };
 
 using PartialsView = Kokkos::View<double**, Kokkos::LayoutRight, MemSpace>;
+
+// Column `column` of the rows of `partials` combined in row order from 0: a sum, or the maximum.
+template <class View>
+KOKKOS_INLINE_FUNCTION double combined_column(const View& partials, int column, bool is_max) {
+  double total = 0.0;
+  for (size_t r = 0; r < partials.extent(0); ++r)
+    total = is_max ? dm::max(total, partials(r, column)) : total + partials(r, column);
+  return total;
+}
 
 // Sums (or takes the max of, per column) the rows of a partials view in row order.
 std::vector<double> combine_partials(const PartialsView& partials, const std::vector<bool>& is_max);

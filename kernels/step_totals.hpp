@@ -29,15 +29,6 @@ KOKKOS_INLINE_FUNCTION bool particle_slot_is_max(int column) {
   return column == kMaxForce2 || column == kMaxTorque || column == kMaxDisplacement2;
 }
 
-// Column `column` of the rows of `partials` combined in row order from 0: a sum, or the maximum.
-template <class View>
-KOKKOS_INLINE_FUNCTION double combined_column(const View& partials, int column, bool is_max) {
-  double total = 0.0;
-  for (size_t r = 0; r < partials.extent(0); ++r)
-    total = is_max ? dm::max(total, partials(r, column)) : total + partials(r, column);
-  return total;
-}
-
 // The totals from a step's pair and particle partials (host or device Views); the pair counts
 // only when the list has pairs (its one partials row is then never written).
 template <class PairView, class ParticleView>

@@ -161,13 +161,8 @@ struct TeamStepKernel {
       }
       // Simulation::end_step: the stress, its response to the step's rates, the cell's second
       // half-kick, the clock; a non-finite step goes back to the host's watchdog.
-      const double area = q.cell.length[0] * q.cell.length[1];
-      for (int a = 0; a < 2; ++a)
-        for (int b = 0; b < 2; ++b) q.stress[a][b] = q.totals.virial[a][b] / area;
-      for (int c = 0; c < kCellComponents; ++c) {
-        q.response.rate[c] = c == kCell12 ? q.mid.shear_rate : q.mid.strain_rate[c];
-        for (int d = 0; d < kCellComponents; ++d) q.response.viscous[c][d] = q.totals.viscous[c][d];
-      }
+      stress_of_virial(q.totals.virial, q.cell, q.stress);
+      q.response = response_at(q.totals.viscous, q.mid);
       cell_half_kick(q.control, q.cell, q.stress, q.response, q.dt);
       ++q.step;
       q.time += q.dt;
@@ -225,6 +220,17 @@ struct TeamLaunch {
     }
   }
 };
+
+StepRequest finishing_step(const TeamRequest& q) {
+  StepRequest r;
+  r.core = q.core;
+  r.dt = q.dt;
+  r.mid = q.mid;
+  r.after = q.after;
+  r.drifted = true;
+  r.max_displacement = q.max_displacement;
+  return r;
+}
 
 void DemCore::step_in_teams(std::vector<TeamRequest>& requests) {
   // One launch per contact law among the samples.

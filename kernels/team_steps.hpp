@@ -21,6 +21,7 @@
 namespace cohdem {
 
 class DemCore;
+struct StepRequest;
 
 // Why a team handed its sample back.
 enum class TeamStop : int {
@@ -51,6 +52,10 @@ struct TeamRequest {
   PeriodicCell mid, after;
   double max_displacement = 0.0;
 };
+
+// The device-wide step that finishes the step a team handed back with kRebuild (its drift done):
+// give it to DemCore::step_together.
+StepRequest finishing_step(const TeamRequest& handed_back);
 
 // Disks per sample up to which the team path is the faster one, for this backend
 // (docs/PERFORMANCE.md, "The team path"); larger samples take the device-wide kernels.

@@ -82,18 +82,9 @@ void Simulation::set_cell_control(const CellControlSettings& settings) {
   if (settings.isotropic_pressure(p)) pressure_ = p;
 }
 
-void Simulation::set_response(const PeriodicCell& evaluated) {
-  for (int c = 0; c < kCellComponents; ++c) {
-    response_.rate[c] = c == kCell12 ? evaluated.shear_rate : evaluated.strain_rate[c];
-    for (int d = 0; d < kCellComponents; ++d) response_.viscous[c][d] = totals_.viscous[c][d];
-  }
-}
+void Simulation::set_response(const PeriodicCell& evaluated) { response_ = response_at(totals_.viscous, evaluated); }
 
-void Simulation::update_stress() {
-  const double area = cell_.length[0] * cell_.length[1];
-  for (int a = 0; a < 2; ++a)
-    for (int b = 0; b < 2; ++b) stress_[a][b] = totals_.virial[a][b] / area;
-}
+void Simulation::update_stress() { stress_of_virial(totals_.virial, cell_, stress_); }
 
 const StepTotals& Simulation::step() {
   std::vector<StepRequest> one{begin_step()};
@@ -218,13 +209,8 @@ long long Simulation::end_team_steps(const TeamRequest& q) {
   // Only the last step of a launch can fall on a row (team_steps_for).
   if (taken > 0 && step_ % timeseries_every_ == 0) record_row();
   if (q.stop == TeamStop::kRebuild) {  // the step under way, drifted: rebuilt and finished here
-    std::vector<StepRequest> one(1);
-    one[0].core = &core_;
-    one[0].dt = dt_;
-    one[0].mid = last_mid_ = q.mid;
-    one[0].after = q.after;
-    one[0].drifted = true;
-    one[0].max_displacement = q.max_displacement;
+    std::vector<StepRequest> one{finishing_step(q)};
+    last_mid_ = q.mid;
     DemCore::step_together(one);
     if (one[0].error) std::rethrow_exception(one[0].error);
     end_step(one[0].totals);
