@@ -24,6 +24,7 @@
 #include "exit_status.hpp"
 #include "kernels/dem_core.hpp"
 #include "kernels/spatial_order.hpp"
+#include "kernels/team_size_choice.hpp"
 #include "kernels/team_steps.hpp"
 
 namespace cohdem::app {
@@ -60,6 +61,9 @@ int run_child(const BenchOptions& o) {
     DemCore::step_together(requests);
   };
   const bool team = o.child_path == "team";
+  // The rate of a team of all the threads asked for, not of the team size the launches' timing
+  // would choose (kernels/team_size_choice.hpp).
+  if (team) fix_team_size(ExecSpace().concurrency());
   // `steps` steps of each sample, on the path measured: the team path launches up to
   // kTeamLaunchSteps of them at a time (the default check interval), in a fixed cell.
   constexpr int kTeamLaunchSteps = 100;

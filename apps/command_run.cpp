@@ -29,6 +29,7 @@
 #include "host/protocol/sample_run.hpp"
 #include "host/scene/scene.hpp"
 #include "kernels/batched_launch.hpp"
+#include "kernels/team_size_choice.hpp"
 #include "output_lock.hpp"
 #include "state_observers.hpp"
 #include "stop_signals.hpp"
@@ -260,6 +261,7 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
         }
         fmt::print("{}: wall time {:.1f} s: preparation {:.1f} s, loading program {:.1f} s, output {:.1f} s{}\n", name,
                    total, out.preparation_seconds, out.program_seconds, out.output_seconds, observers);
+        if (const std::string sizes = team_size_summary(); !sizes.empty()) fmt::print("{}: {}\n", name, sizes);
       }
       if (out.complete) {
         fmt::print("{}: {}complete, {} states\n", path, stages_run == 0 ? "already " : "", out.states);
@@ -284,6 +286,12 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       std::vector<std::function<void()>> jobs;
       for (size_t q = first; q < last; ++q) jobs.push_back([&, q] { run_one(indices[q], &lockstep); });
       lockstep.run(jobs);
+      // The share of the batch's time its launches had: the rest the samples' own work, in turn.
+      if (lockstep.run_seconds() > 0.0)
+        fmt::print("batch of {} samples: {:.1f} s, {:.1f}% of it in the launches, {:.1f}% in the samples' own work "
+                   "between them (first forces, state writes, moduli, analysis)\n",
+                   last - first, lockstep.run_seconds(), 100.0 * lockstep.launch_seconds() / lockstep.run_seconds(),
+                   100.0 * (1.0 - lockstep.launch_seconds() / lockstep.run_seconds()));
     }
     if (stopped_by != 0) return stopped_by == SIGTERM ? kExitTerminated : kExitInterrupted;
     return any_failed ? kExitNotEquilibrated : kExitSuccess;
@@ -304,11 +312,11 @@ struct Layout {
 };
 
 // At most one thread per this many disks stepped together, unless the user chose the thread
-// count. A kernel launch's fork-join is a fixed cost: at N = 1400 the relaxations run 1.2-1.4
-// times faster on 1 thread than on 2 (the aggregation 1.25 times slower), the default scene as
-// fast; at N = 2800 the aggregation runs 1.26 times faster on 2 (docs/PERFORMANCE.md, "Threads
-// per sample").
-constexpr int kDisksPerThread = 1000;
+// count. On the team path (kernels/team_steps.hpp) a lone sample of 1400 disks ran the default
+// scene 1.68 times faster on 2 threads than on 1 (3 min 39 s against 6 min 8 s, the same states),
+// and `cohdem bench` measured 1.76x; smaller samples are not measured, so the cap stays at half
+// the default scene's sample (docs/PERFORMANCE.md, "Threads per sample").
+constexpr int kDisksPerThread = 700;
 
 // Samples stepped together by default: on a GPU, all of them (a sample of N = 1400 alone leaves
 // most of the device idle; the team path takes any number in one launch, a thread block each:

@@ -10,6 +10,8 @@ add_library(cohdem_kernels STATIC
   spatial_order.cpp
   static_balance.cpp
   cell_motion.cpp
+  team_lists.cpp
+  team_size_choice.cpp
   team_steps.cpp
   dem_core.cpp)
 target_include_directories(cohdem_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

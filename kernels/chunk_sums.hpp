@@ -37,11 +37,13 @@ enum ParticleSlot {
 
 using PartialsView = Kokkos::View<double**, Kokkos::LayoutRight, MemSpace>;
 
-// Column `column` of the rows of `partials` combined in row order from 0: a sum, or the maximum.
+// Column `column` of the first `rows` rows of `partials` (all of them by default) combined in row
+// order from 0: a sum, or the maximum.
 template <class View>
-KOKKOS_INLINE_FUNCTION double combined_column(const View& partials, int column, bool is_max) {
+KOKKOS_INLINE_FUNCTION double combined_column(const View& partials, int column, bool is_max, int rows = -1) {
   double total = 0.0;
-  for (size_t r = 0; r < partials.extent(0); ++r)
+  const int n = rows < 0 ? int(partials.extent(0)) : rows;
+  for (int r = 0; r < n; ++r)
     total = is_max ? dm::max(total, partials(r, column)) : total + partials(r, column);
   return total;
 }

@@ -117,6 +117,14 @@ void DemCore::rebuild_if_needed(double max_displacement, const PeriodicCell& cel
   ensure_partials();
 }
 
+void DemCore::adopt_team_list(int k, int pairs, const PeriodicCell& cell) {
+  Contacts adopted;
+  copy_list_prefix(team_lists_.list(k), pairs, adopted);
+  contacts_ = adopted;
+  neighbors_.note_build(cell);
+  ensure_partials();
+}
+
 void DemCore::forces_and_kick(const std::vector<ForceRequest>& all, bool kick) {
   std::vector<ForceRequest> requests;  // those whose list could be built
   for (const ForceRequest& r : all) {
@@ -159,7 +167,7 @@ void DemCore::forces_and_kick(const std::vector<ForceRequest>& all, bool kick) {
 StepTotals DemCore::read_totals() const {
   const auto pairs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), pair_partials_);
   const auto particles = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particle_partials_);
-  return totals_of_partials(pairs, contacts_.size() > 0, particles);
+  return totals_of_partials(pairs, chunk_count(contacts_.size()), particles);
 }
 
 }  // namespace cohdem

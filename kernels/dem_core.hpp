@@ -11,6 +11,7 @@
 #include "snapshot.hpp"
 #include "static_balance.hpp"
 #include "step_totals.hpp"
+#include "team_lists.hpp"
 
 namespace cohdem {
 
@@ -75,6 +76,11 @@ class DemCore {
   static void step_in_teams(std::vector<TeamRequest>& requests);
   // Whether the neighbor list is built: the team path steps only from a built list.
   bool list_valid() const { return list_valid_; }
+  // Whether the team path rebuilds the neighbor list inside the team (team_rebuild.hpp; on by
+  // default), and the room it keeps for pairs, a factor of the list's count (at least 1; 1.25
+  // by default): a build with more pairs hands its step back to the host. Neither changes a result.
+  void set_team_builds(bool on) { team_builds_ = on; }
+  void set_team_list_headroom(double factor) { team_list_headroom_ = factor < 1.0 ? 1.0 : factor; }
 
   // The cell re-mapped from tilt t to t - k L1 (the same images: host/dynamics/simulation.cpp):
   // each disk's reduced x becomes s_x + k s_y, folded. The next step rebuilds the neighbor list,
@@ -101,6 +107,9 @@ class DemCore {
   template <class Law>
   friend struct TeamLaunch;
   void ensure_partials();
+  // The list the team path built last, list k of team_lists_ with `pairs` pairs, built at `cell`,
+  // as the sample's own.
+  void adopt_team_list(int k, int pairs, const PeriodicCell& cell);
 
   ContactParams params_;
   Particles particles_;
@@ -110,6 +119,9 @@ class DemCore {
   bool list_valid_ = false;
   double local_damping_ = 0.0;
   PairLoop pair_loop_ = PairLoop::kBest;
+  TeamLists team_lists_;
+  bool team_builds_ = true;
+  double team_list_headroom_ = 1.25;
 };
 
 }  // namespace cohdem

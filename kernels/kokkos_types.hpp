@@ -20,6 +20,6 @@ constexpr int kChunk = 8;
 constexpr int kChunk = 128;
 #endif
 
-inline int chunk_count(int n) { return (n + kChunk - 1) / kChunk; }
+KOKKOS_INLINE_FUNCTION int chunk_count(int n) { return (n + kChunk - 1) / kChunk; }
 
 }  // namespace cohdem

@@ -1,5 +1,7 @@
 #include "neighbor_list.hpp"
 
+#include "neighbor_bins.hpp"
+
 #if !defined(COHDEM_SERIAL_INLINE)
 #include "rebuild_test.hpp"
 #endif
@@ -26,20 +28,11 @@ int exclusive_scan(IndexView counts, IndexView offsets, int n) {
   return total;
 }
 
-// Sorts the rows of `values` given by `offsets` in ascending order (rows are short).
+// Sorts the rows of `values` given by `offsets` in ascending order.
 void sort_rows(IndexView offsets, IndexView values, int rows) {
   Kokkos::parallel_for(
-      "cohdem::sort_rows", Kokkos::RangePolicy<ExecSpace>(0, rows), KOKKOS_LAMBDA(int r) {
-        for (int a = offsets(r) + 1; a < offsets(r + 1); ++a) {
-          const int v = values(a);
-          int b = a - 1;
-          while (b >= offsets(r) && values(b) > v) {
-            values(b + 1) = values(b);
-            --b;
-          }
-          values(b + 1) = v;
-        }
-      });
+      "cohdem::sort_rows", Kokkos::RangePolicy<ExecSpace>(0, rows),
+      KOKKOS_LAMBDA(int r) { sort_row(values, offsets(r), offsets(r + 1)); });
 }
 
 // Fills the second-index rows of `c` from its (already filled) first-index arrays.
@@ -62,15 +55,6 @@ void build_second_rows(Contacts& c, int n_particles) {
   sort_rows(offsets, pairs, n_particles);
 }
 
-// The history of old pair `from` (none when from < 0) as that of pair p of `now`: every kHistory
-// row of pair_fields.hpp.
-KOKKOS_INLINE_FUNCTION void carry_pair_history(const PairColumns& now, int p, const PairColumns& old, int from) {
-#define COHDEM_CARRY(accessor, T, column, unit, flags) \
-  if constexpr (((flags)&kHistory) != 0) now.accessor(p) = from >= 0 ? old.accessor(from) : static_cast<T>(0);
-  COHDEM_PAIR_FIELDS(COHDEM_CARRY)
-#undef COHDEM_CARRY
-}
-
 // Copies the history of the pairs present in `old` (matched by (i, j)); the others start at zero.
 void carry_history(const Contacts& old, Contacts& now) {
   const int n_pairs = now.size();
@@ -80,62 +64,10 @@ void carry_history(const Contacts& old, Contacts& now) {
   IndexView old_off = old.first_offset(), old_j = old.second_index();
   Kokkos::parallel_for(
       "cohdem::carry_history", Kokkos::RangePolicy<ExecSpace>(0, n_pairs), KOKKOS_LAMBDA(int p) {
-        int from = -1;
-        if (matching) {
-          int lo = old_off(i(p)), hi = old_off(i(p) + 1);
-          while (lo < hi) {  // binary search of j(p) in the sorted old row of i(p)
-            const int mid = (lo + hi) / 2;
-            if (old_j(mid) < j(p))
-              lo = mid + 1;
-            else
-              hi = mid;
-          }
-          if (lo < old_off(i(p) + 1) && old_j(lo) == j(p)) from = lo;
-        }
+        const int from = matching ? find_pair(old_off, old_j, i(p), j(p)) : -1;
         carry_pair_history(now_columns, p, old_columns, from);
       });
 }
-
-struct BinGrid {
-  int nx, ny;
-};
-
-// Bin of reduced coordinate s among n. A NaN or a value outside [0, 1) lands in an edge bin
-// instead of indexing outside the grid (int(NaN) is undefined): a broken position must reach the
-// finite watchdog (host/state/finite_watchdog.hpp), not crash the build.
-KOKKOS_INLINE_FUNCTION int bin_index(double s, int n) {
-  const double x = s * n;
-  return x > 0.0 ? (x < double(n) ? int(x) : n - 1) : 0;
-}
-
-// Visits the listed neighbors j > i of disk i in the 3x3 bins around it. With fewer than 3 bins
-// along an axis the -1 and +1 neighbors coincide, so the stencil shrinks.
-struct NeighborStencil {
-  PeriodicCell cell;
-  int nx, ny, x_lo, x_hi, y_lo, y_hi;
-  double reach;  // largest listed gap
-  Vec2View s;
-  ScalarView d;
-  IndexView bin_of, bin_offset, bin_particles;
-
-  template <class Visit>
-  KOKKOS_INLINE_FUNCTION void for_each(int i, Visit&& visit) const {
-    const int bx = bin_of(i) % nx, by = bin_of(i) / nx;
-    for (int oy = y_lo; oy <= y_hi; ++oy) {
-      for (int ox = x_lo; ox <= x_hi; ++ox) {
-        const int b = (bx + ox + nx) % nx + nx * ((by + oy + ny) % ny);
-        for (int q = bin_offset(b); q < bin_offset(b + 1); ++q) {
-          const int j = bin_particles(q);
-          if (j <= i) continue;
-          double rx, ry;
-          cell.separation(s(i, 0), s(i, 1), s(j, 0), s(j, 1), rx, ry);
-          const double lim = 0.5 * (d(i) + d(j)) + reach;
-          if (rx * rx + ry * ry < lim * lim) visit(j);
-        }
-      }
-    }
-  }
-};
 
 }  // namespace
 
@@ -148,27 +80,22 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell, c
   const int n = particles.size();
   const double reach = settings_.range + settings_.skin;  // largest listed gap
   const double cutoff = settings_.d_max + reach;
-  const double width[2] = {cell.width(0), cell.width(1)};
-  for (int a = 0; a < 2; ++a) {
-    if (width[a] < 2.0 * cutoff) {
-      std::ostringstream msg;
+  if (!cell_holds_cutoff(cell, cutoff)) {
+    std::ostringstream msg;
+    for (int a = 0; a < 2 && msg.tellp() == 0; ++a) {
+      if (cell.width(a) >= 2.0 * cutoff) continue;
       if (cell.tilt == 0.0)
         msg << "periodic cell length L" << a + 1 << " = " << cell.length[a];
       else
-        msg << "periodic cell width " << a + 1 << " = " << width[a] << " (lengths " << cell.length[0] << ", "
+        msg << "periodic cell width " << a + 1 << " = " << cell.width(a) << " (lengths " << cell.length[0] << ", "
             << cell.length[1] << ", tilt " << cell.tilt << ")";
-      msg << " is below twice the neighbor cutoff (" << 2.0 * cutoff
-          << "): the nearest-image convention needs a larger cell";
-      throw CellTooSmall(msg.str());
     }
+    msg << " is below twice the neighbor cutoff (" << 2.0 * cutoff
+        << "): the nearest-image convention needs a larger cell";
+    throw CellTooSmall(msg.str());
   }
-  // Bins at least a cutoff wide (across the faces of a sheared cell: the bins are parallelograms
-  // of reduced coordinates), and at most 2 sqrt(N) + 3 along a side: a dilute sample would
-  // otherwise allocate a bin for every empty patch of its cell (the list is the same either way).
-  const double most = 2.0 * std::sqrt(double(n)) + 3.0;
-  const BinGrid grid{std::max(1, int(std::min(width[0] / cutoff, most))),
-                     std::max(1, int(std::min(width[1] / cutoff, most)))};
-  const int n_bins = grid.nx * grid.ny;
+  const BinGrid grid = bin_grid_for(cell, cutoff, n);
+  const int n_bins = grid.count();
 
   Vec2View s = particles.reduced_position();
   ScalarView d = particles.diameter();
@@ -177,9 +104,7 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell, c
   IndexView bin_count("bin_count", n_bins);
   Kokkos::parallel_for(
       "cohdem::bin_particles", Kokkos::RangePolicy<ExecSpace>(0, n), KOKKOS_LAMBDA(int k) {
-        const int bx = bin_index(s(k, 0), grid.nx);
-        const int by = bin_index(s(k, 1), grid.ny);
-        bin_of(k) = bx + grid.nx * by;
+        bin_of(k) = bin_of_disk(grid, s(k, 0), s(k, 1));
         Kokkos::atomic_increment(&bin_count(bin_of(k)));
       });
   bin_offset_ = IndexView("bin_offset", n_bins + 1);
@@ -193,19 +118,7 @@ void NeighborList::build(const Particles& particles, const PeriodicCell& cell, c
         bin_particles(bin_offset(b) + Kokkos::atomic_fetch_add(&bin_count(b), 1)) = k;
       });
 
-  const NeighborStencil stencil{cell,
-                                grid.nx,
-                                grid.ny,
-                                grid.nx >= 3 ? -1 : 0,
-                                grid.nx >= 2 ? 1 : 0,
-                                grid.ny >= 3 ? -1 : 0,
-                                grid.ny >= 2 ? 1 : 0,
-                                reach,
-                                s,
-                                d,
-                                bin_of,
-                                bin_offset,
-                                bin_particles};
+  const NeighborStencil stencil(cell, grid, reach, s, d, bin_of, bin_offset, bin_particles);
 
   IndexView counts("pair_counts", n);
   Kokkos::parallel_for(

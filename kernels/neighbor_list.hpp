@@ -46,6 +46,12 @@ class NeighborList {
   double cutoff() const { return settings_.d_max + settings_.range + settings_.skin; }
 
   int builds() const { return builds_; }
+  // A build done elsewhere (the team path's, team_rebuild.hpp) at `cell`, which reset the
+  // reference positions in place.
+  void note_build(const PeriodicCell& cell) {
+    cell_ref_ = cell;
+    ++builds_;
+  }
 
  private:
   NeighborSettings settings_;

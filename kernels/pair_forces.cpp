@@ -45,30 +45,9 @@ void compute_pair_forces(const ContactParams& params, const std::vector<PairJob>
   });
 }
 
-// A functor, not a lambda: nvcc refuses device lambdas inside the generic lambda of with_contact_law.
-template <class Law>
-struct PairConstantsKernel {
-  Law law;
-  IndexView i, j;
-  ScalarView m, inertia, alpha, alpha_t, alpha_r;
-
-  KOKKOS_INLINE_FUNCTION void operator()(int p) const {
-    alpha(p) = law.dashpot(m(i(p)), m(j(p)));
-    alpha_t(p) = law.tangential_dashpot(m(i(p)), m(j(p)));
-    alpha_r(p) = law.rolling_dashpot(inertia(i(p)), inertia(j(p)));
-  }
-};
-
 void compute_pair_constants(const ContactParams& params, const Particles& particles, Contacts& contacts) {
   with_contact_law(params, [&](auto law) {
-    const PairConstantsKernel<decltype(law)> kernel{law,
-                                                    contacts.first_index(),
-                                                    contacts.second_index(),
-                                                    particles.mass(),
-                                                    particles.inertia(),
-                                                    contacts.dashpot(),
-                                                    contacts.tangential_dashpot(),
-                                                    contacts.rolling_dashpot()};
+    const auto kernel = pair_constants_kernel(law, particles, contacts);
     Kokkos::parallel_for("cohdem::pair_constants", Kokkos::RangePolicy<ExecSpace>(0, contacts.size()), kernel);
   });
 }

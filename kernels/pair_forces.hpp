@@ -139,6 +139,35 @@ struct PairForceKernel {
 // are padded (the lane loop addresses them through raw pointers).
 bool pair_lanes_for(const PairJob& job, PairLoop loop);
 
+// The dashpot coefficients of pair p, set at each build (compute_pair_constants; the team path's
+// build calls it pair by pair). A functor, not a lambda: nvcc refuses device lambdas inside the
+// generic lambda of with_contact_law.
+template <class Law>
+struct PairConstantsKernel {
+  Law law;
+  IndexView i, j;
+  ScalarView m, inertia, alpha, alpha_t, alpha_r;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int p) const {
+    alpha(p) = law.dashpot(m(i(p)), m(j(p)));
+    alpha_t(p) = law.tangential_dashpot(m(i(p)), m(j(p)));
+    alpha_r(p) = law.rolling_dashpot(inertia(i(p)), inertia(j(p)));
+  }
+};
+
+// The constants kernel of the pairs of `contacts` among `particles`.
+template <class Law>
+PairConstantsKernel<Law> pair_constants_kernel(const Law& law, const Particles& particles, const Contacts& contacts) {
+  return PairConstantsKernel<Law>{law,
+                                  contacts.first_index(),
+                                  contacts.second_index(),
+                                  particles.mass(),
+                                  particles.inertia(),
+                                  contacts.dashpot(),
+                                  contacts.tangential_dashpot(),
+                                  contacts.rolling_dashpot()};
+}
+
 // The pair kernel of one sample's job.
 template <class Law>
 PairForceKernel<Law> pair_force_kernel(const Law& law, const PairJob& job, bool lanes) {

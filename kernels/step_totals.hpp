@@ -29,16 +29,15 @@ KOKKOS_INLINE_FUNCTION bool particle_slot_is_max(int column) {
   return column == kMaxForce2 || column == kMaxTorque || column == kMaxDisplacement2;
 }
 
-// The totals from a step's pair and particle partials (host or device Views); the pair counts
-// only when the list has pairs (its one partials row is then never written).
+// The totals from a step's pair and particle partials (host or device Views): the pair counts of
+// the first `pair_rows` rows, one a pair chunk (none for an empty list, whose one row is never
+// written; the team path's room for more pairs has more rows).
 template <class PairView, class ParticleView>
-KOKKOS_INLINE_FUNCTION StepTotals totals_of_partials(const PairView& pair, bool has_pairs,
+KOKKOS_INLINE_FUNCTION StepTotals totals_of_partials(const PairView& pair, int pair_rows,
                                                      const ParticleView& particle) {
   StepTotals t;
-  if (has_pairs) {
-    t.interacting = int(combined_column(pair, kInteracting, false));
-    t.touching = int(combined_column(pair, kTouching, false));
-  }
+  t.interacting = int(combined_column(pair, kInteracting, false, pair_rows));
+  t.touching = int(combined_column(pair, kTouching, false, pair_rows));
   const auto sum = [&](int column) { return combined_column(particle, column, particle_slot_is_max(column)); };
   t.kinetic_translation = sum(kKineticTranslation);
   t.kinetic_rotation = sum(kKineticRotation);

@@ -1,12 +1,14 @@
 #include "team_steps.hpp"
 
 #include <algorithm>
-#include <thread>
+#include <chrono>
 
 #include "dem_core.hpp"
 #include "features.hpp"
 #include "integrator_kernels.hpp"
 #include "pair_lanes.hpp"
+#include "team_rebuild.hpp"
+#include "team_size_choice.hpp"
 
 namespace cohdem {
 
@@ -22,21 +24,7 @@ int team_path_max_disks() {
 #endif
 }
 
-int team_size_for(int samples) {
-#if defined(KOKKOS_ENABLE_CUDA)
-  (void)samples;
-  return 128;  // chunks of 8 disks: 1400 disks and their pairs give each thread a few chunks
-#else
-  // Every thread busy: one team of them all for a lone sample, else a thread per sample.
-  const int threads = std::max(1, ExecSpace().concurrency());
-  return std::max(1, threads / std::max(1, std::min(samples, threads)));
-#endif
-}
-
 namespace {
-
-using TeamPolicy = Kokkos::TeamPolicy<ExecSpace>;
-using TeamMember = TeamPolicy::member_type;
 
 KOKKOS_INLINE_FUNCTION bool finite(double x) { return x - x == 0.0; }
 
@@ -51,40 +39,6 @@ KOKKOS_INLINE_FUNCTION bool step_is_finite(const StepTotals& t, const CellState&
 
 // One sample of a team launch: its step kernels, as the device-wide path builds them, and its
 // request.
-// A team's barrier. On a GPU, the block's. On CPU threads, a spin on one cache line: Kokkos's
-// host barrier backs off into sched_yield, a system call that cost a lone sample's 2-thread team
-// a third of its time on a virtual machine; this one yields only after about a millisecond of
-// spinning (an oversubscribed machine, where spinning would starve the thread it waits for).
-struct alignas(64) TeamBarrier {
-  int arrived = 0;
-  int sense = 0;
-};
-
-KOKKOS_INLINE_FUNCTION void team_sync(const TeamMember& team, TeamBarrier& barrier, int& sense) {
-#if defined(KOKKOS_ENABLE_CUDA)
-  (void)barrier;
-  (void)sense;
-  team.team_barrier();
-#else
-  if (team.team_size() == 1) return;
-  sense ^= 1;
-  if (__atomic_add_fetch(&barrier.arrived, 1, __ATOMIC_ACQ_REL) == team.team_size()) {
-    __atomic_store_n(&barrier.arrived, 0, __ATOMIC_RELAXED);
-    __atomic_store_n(&barrier.sense, sense, __ATOMIC_RELEASE);
-    return;
-  }
-  for (long spins = 0; __atomic_load_n(&barrier.sense, __ATOMIC_ACQUIRE) != sense; ++spins) {
-    if (spins > (1L << 17)) {
-      std::this_thread::yield();
-    } else {
-#if defined(__x86_64__)
-      __builtin_ia32_pause();
-#endif
-    }
-  }
-#endif
-}
-
 template <class Law>
 struct TeamSample {
   TeamBarrier barrier;
@@ -93,16 +47,22 @@ struct TeamSample {
   GatherAndKickKernel gather;
   RemoveVelocityKernel removal;
   PartialsView pair_partials, particle_partials;
-  int disk_chunks = 0, pair_chunks = 0;
-  bool has_pairs = false;
-  PeriodicCell list_cell;  // the cell of the last neighbor build
-  double cutoff = 0.0, skin = 0.0, local_damping = 0.0;
+  int disk_chunks = 0;
+  ListArrays list;  // the sample's list at the start
+  PeriodicCell list_cell;  // the cell of its build
+  double skin = 0.0, local_damping = 0.0;
+  // The builds inside the team (team_rebuild.hpp), when `builds` is set: into the lists of
+  // TeamLists in turn, each with its step kernels (over the capacity's pairs, the count set at
+  // the build) and the pair partials of its chunks.
+  bool builds = false;
+  TeamBuild<Law> build;
+  PairForceKernel<Law> pairs_on[2];
+  GatherAndKickKernel gather_on[2];
+  PartialsView build_partials;
   TeamRequest request;
+  // Out: the last list the team built (-1: none) and its pair count.
+  int built = -1, built_pairs = 0;
 };
-
-// The chunks [first_chunk(n, r), first_chunk(n, r + 1)) of n are team member r's: contiguous, so
-// that the members share as few cache lines of the disks' rows and of the partials as can be.
-KOKKOS_INLINE_FUNCTION int first_chunk(int chunks, int rank, int size) { return int((long long)chunks * rank / size); }
 
 // Every thread of a team keeps its own copy of the sample's kernels and state, and runs the
 // serial parts of a step (the cell's motion, the rebuild test, the totals) itself, on the same
@@ -121,43 +81,57 @@ struct TeamStepKernel {
     GatherAndKickKernel gather = shared.gather;
     RemoveVelocityKernel removal = shared.removal;
     TeamRequest q = shared.request;
+    // The list stepped from: the sample's, then each one built here.
+    ListArrays list = shared.list;
+    PeriodicCell list_cell = shared.list_cell;
+    PartialsView pair_partials = shared.pair_partials;
+    int built = -1;
     const int rank = team.team_rank(), size = team.team_size();
-    int sense = 0;
+    const int d0 = first_chunk(shared.disk_chunks, rank, size), d1 = first_chunk(shared.disk_chunks, rank + 1, size);
+    TeamSync sync(team, shared.barrier);
     for (int k = 0; k < q.max_steps; ++k) {
       // Simulation::begin_step: the cell's first half-kick and its mid- and end-of-step shapes.
       cell_begin_step(q.control, q.cell, q.stress, q.response, q.dt, q.mid, q.after);
       drift.mid = q.mid;
       drift.after = q.after;
-      drift.sheared = gather.sheared = q.mid.tilt != 0.0 || q.mid.shear_rate != 0.0;
-      for (int c = first_chunk(shared.disk_chunks, rank, size); c < first_chunk(shared.disk_chunks, rank + 1, size);
-           ++c)
-        drift(c);
-      team_sync(team, shared.barrier, sense);
+      drift.sheared = q.mid.tilt != 0.0 || q.mid.shear_rate != 0.0;
+      for (int c = d0; c < d1; ++c) drift(c);
+      sync();
       // DemCore::forces_and_kick: the rebuild test, then the pair forces at the end of the step.
       q.max_displacement = dm::sqrt(combined_column(shared.particle_partials, kMaxDisplacement2, true));
-      if (rebuild_needed(q.max_displacement, q.after, shared.list_cell, shared.cutoff, shared.skin)) {
-        q.stop = TeamStop::kRebuild;
-        break;
+      if (rebuild_needed(q.max_displacement, q.after, list_cell, shared.build.cutoff, shared.skin)) {
+        const int to = built == 0 ? 1 : 0;
+        const int listed = shared.builds ? team_build(shared.build, q.after, list, to, sync) : -1;
+        if (listed < 0) {
+          q.stop = TeamStop::kRebuild;
+          break;
+        }
+        built = to;
+        list = shared.build.lists[to];
+        list.size = listed;
+        list_cell = q.after;
+        pairs = shared.pairs_on[to];
+        pairs.n_pairs = listed;
+        gather = shared.gather_on[to];
+        pair_partials = shared.build_partials;
+        q.list_cell = list_cell;
+        ++q.list_builds;
       }
+      gather.sheared = drift.sheared;
       pairs.cell = q.after;
       pairs.cell.take_rates_of(q.mid);
       gather.mid = q.mid;
-      for (int c = first_chunk(shared.pair_chunks, rank, size); c < first_chunk(shared.pair_chunks, rank + 1, size);
-           ++c)
-        pairs(c);
-      team_sync(team, shared.barrier, sense);
-      for (int c = first_chunk(shared.disk_chunks, rank, size); c < first_chunk(shared.disk_chunks, rank + 1, size);
-           ++c)
-        gather(c);
-      team_sync(team, shared.barrier, sense);
+      const int pair_chunks = chunk_count(list.size);
+      for (int c = first_chunk(pair_chunks, rank, size); c < first_chunk(pair_chunks, rank + 1, size); ++c) pairs(c);
+      sync();
+      for (int c = d0; c < d1; ++c) gather(c);
+      sync();
       // The totals in chunk order, and the uniform drift local damping leaves (DemCore::step_together).
-      q.totals = totals_of_partials(shared.pair_partials, shared.has_pairs, shared.particle_partials);
+      q.totals = totals_of_partials(pair_partials, pair_chunks, shared.particle_partials);
       if (shared.local_damping > 0.0 && q.totals.mass > 0.0) {
         removal.ux = q.totals.momentum[0] / q.totals.mass;
         removal.uy = q.totals.momentum[1] / q.totals.mass;
-        for (int c = first_chunk(shared.disk_chunks, rank, size); c < first_chunk(shared.disk_chunks, rank + 1, size);
-             ++c)
-          removal(c);
+        for (int c = d0; c < d1; ++c) removal(c);
       }
       // Simulation::end_step: the stress, its response to the step's rates, the cell's second
       // half-kick, the clock; a non-finite step goes back to the host's watchdog.
@@ -172,7 +146,11 @@ struct TeamStepKernel {
         break;
       }
     }
-    if (rank == 0) shared.request = q;
+    if (rank == 0) {
+      shared.request = q;
+      shared.built = built;
+      shared.built_pairs = list.size;
+    }
   }
 };
 
@@ -200,23 +178,57 @@ struct TeamLaunch {
       s.pair_partials = c.pair_partials_;
       s.particle_partials = c.particle_partials_;
       s.disk_chunks = chunk_count(c.particles_.size());
-      s.pair_chunks = chunk_count(c.contacts_.size());
-      s.has_pairs = c.contacts_.size() > 0;
+      s.list = list_arrays(c.contacts_);
       s.list_cell = c.neighbors_.reference_cell();
-      s.cutoff = c.neighbors_.cutoff();
       s.skin = c.neighbors_.settings().skin;
       s.local_damping = c.local_damping_;
+      s.build.cutoff = c.neighbors_.cutoff();
+      s.builds = c.team_builds_;
+      if (s.builds) prepare_builds(law, q.dt, start, c, s);
       s.request = q;
       s.request.steps_done = 0;
       s.request.stop = TeamStop::kSteps;
     }
     Kokkos::deep_copy(samples, host);
-    Kokkos::parallel_for("cohdem::team_steps", TeamPolicy(count, team_size_for(count)), TeamStepKernel<Law>{samples});
+    const TeamSizing sizing = team_sizing_for(count);
+    const auto start = std::chrono::steady_clock::now();
+    Kokkos::parallel_for("cohdem::team_steps", TeamPolicy(count, sizing.size), TeamStepKernel<Law>{samples});
+    Kokkos::fence();
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
     Kokkos::deep_copy(host, samples);
+    double disk_steps = 0.0;
+    for (int b = 0; b < count; ++b) disk_steps += double(host(b).request.steps_done) * group[b]->core->particles_.size();
+    record_launch(sizing, took.count(), disk_steps);
     for (int b = 0; b < count; ++b) {
       DemCore* core = group[b]->core;
       *group[b] = host(b).request;
       group[b]->core = core;
+      if (host(b).built >= 0) core->adopt_team_list(host(b).built, host(b).built_pairs, group[b]->list_cell);
+    }
+  }
+
+  // The team's builds of sample `c`: its TeamLists with room to spare, and the step kernels of
+  // each of their lists.
+  static void prepare_builds(const Law& law, double dt, const PeriodicCell& start, DemCore& c, TeamSample<Law>& s) {
+    TeamLists& lists = c.team_lists_;
+    lists.ensure(c.particles_.size(), c.contacts_.size(), c.team_list_headroom_);
+    TeamBuild<Law>& b = s.build;
+    b.s = c.particles_.reduced_position();
+    b.s_ref = c.neighbors_.reference_position();
+    b.d = c.particles_.diameter();
+    b.scratch = lists.scratch;
+    b.n = c.particles_.size();
+    b.capacity = lists.capacity();
+    b.bin_capacity = lists.bin_capacity();
+    b.reach = c.neighbors_.settings().range + c.neighbors_.settings().skin;
+    s.build_partials = lists.pair_partials;
+    for (int k = 0; k < 2; ++k) {
+      Contacts& list = lists.list(k);
+      b.lists[k] = list_arrays(list);
+      b.constants[k] = pair_constants_kernel(law, c.particles_, list);
+      const PairJob job{&c.particles_, &list, start, dt, lists.pair_partials};
+      s.pairs_on[k] = pair_force_kernel(law, job, pair_lanes_for(job, c.pair_loop_));
+      s.gather_on[k] = gather_and_kick_kernel(c.particles_, list, dt, start, c.local_damping_, c.particle_partials_);
     }
   }
 };

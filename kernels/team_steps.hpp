@@ -8,9 +8,11 @@
 // are bitwise those of the device-wide path on CPU backends, for any team size and any number
 // of samples in the launch (tests/test_team_steps.cpp).
 //
-// What a team cannot do, it hands back: a step whose drift calls for a neighbor rebuild stops
-// there (the host rebuilds and finishes that step on the device-wide path), and so does a step
-// whose totals, cell or stress are not finite (the host's watchdog names the fault).
+// A step whose drift calls for a neighbor rebuild rebuilds the list inside the team
+// (team_rebuild.hpp), into storage of the sample's with room to spare (team_lists.hpp). What a
+// team cannot do, it hands back: a build that would overflow that room or finds the cell too
+// small stops there (the host rebuilds and finishes that step on the device-wide path), and so
+// does a step whose totals, cell or stress are not finite (the host's watchdog names the fault).
 //
 // The samples of a launch are read from one device table of per-sample descriptors (their
 // kernels' Views, cell, control): no cap on their number, and nothing per sample travels in the
@@ -26,7 +28,8 @@ struct StepRequest;
 // Why a team handed its sample back.
 enum class TeamStop : int {
   kSteps,      // the steps asked for are done
-  kRebuild,    // the step under way drifted and needs a neighbor rebuild (finish it on the host)
+  kRebuild,    // the step under way drifted and needs a neighbor rebuild the team cannot do (finish
+               // it on the host)
   kNonFinite,  // the last step's totals, cell or stress hold a NaN or an infinity
 };
 
@@ -51,6 +54,10 @@ struct TeamRequest {
   // half-kick, as Simulation::begin_step leaves it), and the largest displacement found.
   PeriodicCell mid, after;
   double max_displacement = 0.0;
+  // The neighbor builds done in the team (team_rebuild.hpp), and the cell of the last one; the
+  // sample steps on from its list after the launch.
+  int list_builds = 0;
+  PeriodicCell list_cell;
 };
 
 // The device-wide step that finishes the step a team handed back with kRebuild (its drift done):
@@ -60,8 +67,5 @@ StepRequest finishing_step(const TeamRequest& handed_back);
 // Disks per sample up to which the team path is the faster one, for this backend
 // (docs/PERFORMANCE.md, "The team path"); larger samples take the device-wide kernels.
 int team_path_max_disks();
-
-// Threads per team for a launch of `samples` samples on this backend.
-int team_size_for(int samples);
 
 }  // namespace cohdem

@@ -3,12 +3,14 @@
 // with 2 or 16 other samples in the launch; registered for 1 and 2 threads (team sizes 1 and 2).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
 
 #include "host/dynamics/lockstep.hpp"
 #include "host/state/finite_watchdog.hpp"
+#include "kernels/team_size_choice.hpp"
 #include "host_setup.hpp"
 #include "state_difference.hpp"
 
@@ -33,19 +35,28 @@ std::string scene_text(int law, int n, int seed) {
 struct Outcome {
   SystemState state;
   RelaxResult result;
-  long long team_steps = 0, team_rebuilds = 0;
+  long long team_steps = 0, team_builds = 0, team_rebuilds = 0;
   std::vector<TimeSeriesRow> rows;
 };
 
+// Where the team path builds its neighbor lists: in the team with room to spare (the default),
+// in the team with no room beyond the last list's pairs (a list that grows is handed back), or
+// never (every rebuild handed back).
+enum class Builds { kInTeam, kNoRoom, kHandedBack };
+
 // A few plain steps, then a relaxation under stress control, on the path asked for.
-Outcome run_sample(const Scene& scene, SteppingPath path, Lockstep* lockstep = nullptr) {
+Outcome run_sample(const Scene& scene, SteppingPath path, Lockstep* lockstep = nullptr,
+                   Builds builds = Builds::kInTeam) {
   Simulation sim = stress_controlled(scene);
   sim.set_stepping_path(path);
   sim.set_lockstep(lockstep);
+  if (builds == Builds::kNoRoom) sim.set_team_builds(true, 1.0);
+  if (builds == Builds::kHandedBack) sim.set_team_builds(false);
   Outcome o;
   o.result = steps_then_relaxation(sim, scene);
   o.state = sim.snapshot();
   o.team_steps = sim.team_steps();
+  o.team_builds = sim.team_builds();
   o.team_rebuilds = sim.team_rebuilds();
   o.rows = sim.take_timeseries();
   return o;
@@ -61,18 +72,89 @@ void expect_same(const Outcome& a, const Outcome& b, const std::string& what) {
     EXPECT_TRUE(same_bits(a.rows[k], b.rows[k])) << what << ", time-series row " << k;
 }
 
+// A team of every thread for a lone sample (2 in the test's 2-thread run), not the size the
+// launches' timing would choose; restored to the choice by measurement at the end of the scope.
+struct TeamOfAllThreads {
+  TeamOfAllThreads() { fix_team_size(ExecSpace().concurrency()); }
+  ~TeamOfAllThreads() { fix_team_size(0); }
+};
+
 TEST(TeamSteps, ALoneSampleEndsAsOnTheDeviceWidePath) {
+  const TeamOfAllThreads all_threads;
+  long long builds = 0, handed_back_for_room = 0;
   for (int law = 0; law < 4; ++law) {
     const Scene scene = scene_of(scene_text(law, law == 1 ? 300 : 120, 3 + law));
     const Outcome wide = run_sample(scene, SteppingPath::kDeviceWide);
-    const Outcome team = run_sample(scene, SteppingPath::kTeam);
-    expect_same(wide, team, "law " + std::to_string(law));
+    const std::string what = "law " + std::to_string(law);
     // Each path really ran: the team path took every step (the first forces built the list) and
-    // handed back its rebuilds; the samples compacted from phi = 0.35.
+    // rebuilt its lists where it was asked to; the samples compacted from phi = 0.35.
     EXPECT_EQ(wide.team_steps, 0);
-    EXPECT_EQ(team.team_steps, team.state.step) << "law " << law;
-    EXPECT_GT(team.team_rebuilds, 0) << "law " << law;
-    EXPECT_GT(team.state.step, 200) << "law " << law;
+    EXPECT_GT(wide.state.step, 200) << what;
+    const Outcome team = run_sample(scene, SteppingPath::kTeam);
+    expect_same(wide, team, what + ", lists built in the team");
+    EXPECT_EQ(team.team_steps, team.state.step) << what;
+    // Most lists built in the team: one that grew by more than the room kept goes to the host.
+    const long long rebuilds = team.team_builds + team.team_rebuilds;
+    EXPECT_GT(team.team_builds, team.team_rebuilds) << what;
+    const Outcome handed_back = run_sample(scene, SteppingPath::kTeam, nullptr, Builds::kHandedBack);
+    expect_same(wide, handed_back, what + ", lists built by the host");
+    EXPECT_EQ(handed_back.team_builds, 0) << what;
+    EXPECT_EQ(handed_back.team_rebuilds, rebuilds) << what;
+    const Outcome no_room = run_sample(scene, SteppingPath::kTeam, nullptr, Builds::kNoRoom);
+    expect_same(wide, no_room, what + ", lists built in the team without room to spare");
+    EXPECT_EQ(no_room.team_builds + no_room.team_rebuilds, rebuilds) << what;
+    builds += team.team_builds;
+    handed_back_for_room += team.team_rebuilds;
+  }
+  // Both ways of a rebuild ran with the default room: these compacting samples' lists grow by
+  // more than a quarter between some of their builds.
+  EXPECT_GT(builds, 0);
+  EXPECT_GT(handed_back_for_room, 0);
+}
+
+// The team size chosen by the launches' timing (sizes 1 and 2 in turn in the 2-thread run) moves
+// no bit either.
+TEST(TeamSteps, ATeamSizeChosenByTimingChangesNoResult) {
+  const Scene scene = scene_of(scene_text(1, 300, 4));
+  const Outcome wide = run_sample(scene, SteppingPath::kDeviceWide);
+  fix_team_size(0);
+  expect_same(wide, run_sample(scene, SteppingPath::kTeam), "team size chosen by timing");
+}
+
+// The choice tries every size first, then takes the cheapest, tries the others again once per
+// cycle of 32 launches, and follows a change of the machine within a cycle or two.
+TEST(TeamSteps, TheTeamSizeChoiceTakesTheCheapestAndFollowsAChange) {
+  TeamSizeChoice choice(4);
+  ASSERT_EQ(choice.candidates(), 3);  // 1, 2, 4
+  double cost[5] = {0, 1.0, 0.6, 0.0, 0.8};  // seconds per disk-step of each size
+  std::vector<int> sizes;
+  const auto launch = [&](int n) {
+    for (int k = 0; k < n; ++k) {
+      const int size = choice.next();
+      sizes.push_back(size);
+      choice.record(size, cost[size]);
+    }
+  };
+  launch(3);
+  EXPECT_EQ(sizes, (std::vector<int>{1, 2, 4}));
+  sizes.clear();
+  launch(64);
+  const auto count = [&](int size) { return std::count(sizes.begin(), sizes.end(), size); };
+  EXPECT_EQ(count(2), 64 - 4);  // the cheapest, but for one try of each other size per cycle
+  EXPECT_EQ(count(1), 2);
+  EXPECT_EQ(count(4), 2);
+  // Size 2 becomes the dearest: a cycle later size 4 runs the most.
+  cost[2] = 2.0;
+  sizes.clear();
+  launch(64);
+  EXPECT_GT(count(4), 50);
+  EXPECT_LT(count(2), 8);
+  // One size only: no choice.
+  TeamSizeChoice one(1);
+  EXPECT_EQ(one.candidates(), 1);
+  for (int k = 0; k < 40; ++k) {
+    EXPECT_EQ(one.next(), 1);
+    one.record(1, 1.0);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdint>
 #include <stdexcept>
 
@@ -66,8 +67,10 @@ void Lockstep::run(const std::vector<std::function<void()>>& jobs) {
     members_.push_back(std::move(m));
   }
   // Each job runs to its first task (or its end) in turn, then the waiting tasks are stepped.
+  const auto start = std::chrono::steady_clock::now();
   for (size_t k = 0; k < members_.size(); ++k) resume(int(k));
   step_waiting_tasks();
+  run_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& m : members_)
     if (m->job_error) std::rethrow_exception(m->job_error);
 }
@@ -121,8 +124,10 @@ void Lockstep::step_waiting_tasks() {
       }
     }
     if (requests.empty() && team_requests.empty()) return;  // every job has ended
+    const auto launched = std::chrono::steady_clock::now();
     if (!team_requests.empty()) DemCore::step_in_teams(team_requests);
     if (!requests.empty()) DemCore::step_together(requests);
+    launch_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - launched).count();
     ++batched_steps_;
     // The samples' own work, each job resumed once its task has ended.
     const auto after = [&](int member, const std::function<long long()>& finish_steps) {

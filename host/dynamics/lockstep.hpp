@@ -40,6 +40,11 @@ class Lockstep {
   // of each team-path sample), and the samples' steps they carried.
   long long batched_steps() const { return batched_steps_; }
   long long sample_steps() const { return sample_steps_; }
+  // Wall seconds of run() so far, and of them those in the rounds' launches: the rest is the
+  // samples' own work between rounds (their first forces, state writes, moduli, analysis), which
+  // the others wait for.
+  double run_seconds() const { return run_seconds_; }
+  double launch_seconds() const { return launch_seconds_; }
 
  private:
   static constexpr int kScheduler = -1;
@@ -59,6 +64,7 @@ class Lockstep {
   int current_ = kScheduler;
   std::vector<std::unique_ptr<Member>> members_;
   long long batched_steps_ = 0, sample_steps_ = 0;
+  double run_seconds_ = 0.0, launch_seconds_ = 0.0;
 };
 
 }  // namespace cohdem

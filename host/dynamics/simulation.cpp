@@ -204,6 +204,7 @@ long long Simulation::end_team_steps(const TeamRequest& q) {
   time_ = q.time;
   step_ = q.step;
   long long taken = q.steps_done;
+  team_builds_ += q.list_builds;
   if (taken > 0) totals_ = q.totals;
   if (q.stop == TeamStop::kNonFinite) check_finite_step(step_, totals_, cell_, stress_, core_.particles());
   // Only the last step of a launch can fall on a row (team_steps_for).

@@ -76,9 +76,17 @@ class Simulation {
   // finished here; a non-finite step throws NumericalFailure. Returns the steps taken.
   TeamRequest begin_team_steps(long long steps) const;
   long long end_team_steps(const TeamRequest& request);
-  // Steps taken so far on the team path, and those of them it handed back for a rebuild.
+  // Steps taken so far on the team path, the neighbor builds it did in the team, and the steps
+  // it handed back for a rebuild.
   long long team_steps() const { return team_steps_; }
+  long long team_builds() const { return team_builds_; }
   long long team_rebuilds() const { return team_rebuilds_; }
+  // Whether the team path builds neighbor lists in the team, and the room it keeps for pairs
+  // (DemCore::set_team_builds, set_team_list_headroom): neither changes a result.
+  void set_team_builds(bool on, double headroom = 1.25) {
+    core_.set_team_builds(on);
+    core_.set_team_list_headroom(headroom);
+  }
 
   // Steps taken with the other samples of `lockstep` (lockstep.hpp) from now on; nullptr: alone.
   void set_lockstep(Lockstep* lockstep) { lockstep_ = lockstep; }
@@ -127,7 +135,7 @@ class Simulation {
   DemCore core_;
   Lockstep* lockstep_ = nullptr;
   SteppingPath path_ = SteppingPath::kAuto;
-  long long team_steps_ = 0, team_rebuilds_ = 0;
+  long long team_steps_ = 0, team_builds_ = 0, team_rebuilds_ = 0;
   DampingGate gate_;
   CellControl control_;
   CellState cell_;
