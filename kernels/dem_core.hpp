@@ -121,7 +121,7 @@ class DemCore {
   PairLoop pair_loop_ = PairLoop::kBest;
   TeamLists team_lists_;
   bool team_builds_ = true;
-  double team_list_headroom_ = 1.25;
+  double team_list_headroom_ = kTeamListHeadroom;
 };
 
 }  // namespace cohdem

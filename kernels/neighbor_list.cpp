@@ -78,18 +78,17 @@ bool NeighborList::needs_rebuild(double max_displacement, const PeriodicCell& ce
 void NeighborList::build(const Particles& particles, const PeriodicCell& cell, const Contacts& previous,
                          Contacts& out) {
   const int n = particles.size();
-  const double reach = settings_.range + settings_.skin;  // largest listed gap
-  const double cutoff = settings_.d_max + reach;
+  // The build's cutoff rounds as d_max + reach, cutoff() as (d_max + range) + skin: each as it
+  // always did, so that no list or rebuild moves.
+  const double reach = this->reach(), cutoff = settings_.d_max + reach;
   if (!cell_holds_cutoff(cell, cutoff)) {
+    const int a = cell.width(0) < 2.0 * cutoff ? 0 : 1;  // the first axis too narrow
     std::ostringstream msg;
-    for (int a = 0; a < 2 && msg.tellp() == 0; ++a) {
-      if (cell.width(a) >= 2.0 * cutoff) continue;
-      if (cell.tilt == 0.0)
-        msg << "periodic cell length L" << a + 1 << " = " << cell.length[a];
-      else
-        msg << "periodic cell width " << a + 1 << " = " << cell.width(a) << " (lengths " << cell.length[0] << ", "
-            << cell.length[1] << ", tilt " << cell.tilt << ")";
-    }
+    if (cell.tilt == 0.0)
+      msg << "periodic cell length L" << a + 1 << " = " << cell.length[a];
+    else
+      msg << "periodic cell width " << a + 1 << " = " << cell.width(a) << " (lengths " << cell.length[0] << ", "
+          << cell.length[1] << ", tilt " << cell.tilt << ")";
     msg << " is below twice the neighbor cutoff (" << 2.0 * cutoff
         << "): the nearest-image convention needs a larger cell";
     throw CellTooSmall(msg.str());

@@ -44,6 +44,8 @@ class NeighborList {
   bool needs_rebuild(double max_displacement, const PeriodicCell& cell) const;
   // The largest listed distance between centers: the largest diameter, the range and the skin.
   double cutoff() const { return settings_.d_max + settings_.range + settings_.skin; }
+  // The largest listed gap between surfaces: the range and the skin.
+  double reach() const { return settings_.range + settings_.skin; }
 
   int builds() const { return builds_; }
   // A build done elsewhere (the team path's, team_rebuild.hpp) at `cell`, which reset the

@@ -24,7 +24,7 @@ void TeamLists::ensure(int n_particles, int pairs, double headroom) {
     capacity_ = -1;
   }
   // Reallocated before a build could run out of room: when less than half the headroom is left.
-  if (capacity_ >= pairs && capacity_ >= pairs * (1.0 + 0.5 * (headroom - 1.0))) return;
+  if (capacity_ >= pairs * (1.0 + 0.5 * (headroom - 1.0))) return;
   capacity_ = int(std::ceil(pairs * headroom));
   for (Contacts& list : lists_) list.allocate(n_particles, capacity_);
   pair_partials = PartialsView("team_pair_partials", std::max(1, chunk_count(capacity_)), kPairSlots);

@@ -23,6 +23,9 @@ struct BuildScratch {
   IndexView bin_of, bin_count, bin_offset, bin_particles, first_count, second_count;
 };
 
+// The room kept by default: a quarter more pairs than the list's.
+constexpr double kTeamListHeadroom = 1.25;
+
 class TeamLists {
  public:
   // Room for `pairs` pairs among `n_particles` disks, with `headroom` (a factor, at least 1) to

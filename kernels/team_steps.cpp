@@ -220,7 +220,7 @@ struct TeamLaunch {
     b.n = c.particles_.size();
     b.capacity = lists.capacity();
     b.bin_capacity = lists.bin_capacity();
-    b.reach = c.neighbors_.settings().range + c.neighbors_.settings().skin;
+    b.reach = c.neighbors_.reach();
     s.build_partials = lists.pair_partials;
     for (int k = 0; k < 2; ++k) {
       Contacts& list = lists.list(k);

@@ -83,7 +83,7 @@ class Simulation {
   long long team_rebuilds() const { return team_rebuilds_; }
   // Whether the team path builds neighbor lists in the team, and the room it keeps for pairs
   // (DemCore::set_team_builds, set_team_list_headroom): neither changes a result.
-  void set_team_builds(bool on, double headroom = 1.25) {
+  void set_team_builds(bool on, double headroom = kTeamListHeadroom) {
     core_.set_team_builds(on);
     core_.set_team_list_headroom(headroom);
   }
