@@ -1,7 +1,7 @@
 # The cohdem command-line program, one command_*.cpp per subcommand.
 set(app_sources main.cpp exit_status.cpp global_options.cpp core_count.cpp ensemble.cpp cli_checks.cpp command_bench.cpp
     bench/lammps_data.cpp bench/workloads.cpp)
-list(APPEND app_sources command_run.cpp campaign_workers.cpp output_lock.cpp stop_signals.cpp command_info.cpp command_export.cpp command_moduli.cpp command_render.cpp
+list(APPEND app_sources command_run.cpp campaign_workers.cpp output_lock.cpp stop_signals.cpp command_info.cpp command_repair.cpp command_export.cpp command_moduli.cpp command_render.cpp
      command_analyze.cpp command_plot.cpp bench/moduli_bench.cpp bench/render_bench.cpp bench/peer_states.cpp)
 add_executable(cohdem ${app_sources})
 target_include_directories(cohdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -64,9 +64,10 @@ CLI::Validator file_to_write() {
       [](std::string& text) {
         if (text.empty()) return std::string("an empty file name");
         const std::filesystem::path path(text);
-        if (std::filesystem::is_directory(path)) return fmt::format("'{}' is a folder, not a file", text);
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec)) return fmt::format("'{}' is a folder, not a file", text);
         const std::filesystem::path folder = path.parent_path();
-        if (!folder.empty() && !std::filesystem::is_directory(folder))
+        if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
           return fmt::format("no folder '{}' to write '{}' into", folder.string(), text);
         return std::string();
       },

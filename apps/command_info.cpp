@@ -52,6 +52,13 @@ int info_command(const std::string& path) {
     rows = fmt::format("time series DAMAGED: {}", e.what());
   }
   fmt::print("{}: {} states, {}\n", path, n, rows);
+  const int format = RunFile::format_version_of(path);
+  if (format >= 5)
+    fmt::print("format {}: every file sealed (length and SHA-256); each state checked against the run's identity, "
+               "its index and its checksum\n", format);
+  else
+    fmt::print("format {}: written before checksums (format 5): its files carry none, so only their values are "
+               "checked; damage that leaves the values plausible goes unseen\n", format);
   fmt::print(
       "{:>5} {:<26} {:>12} {:>10} {:>6} {:>9} {:>11} {:>11} {:>11} {:>7} {:>6} {:>6} {:>6} {:>10} {:>6}  {:<16} "
       "{:>8} {:>8}\n",

@@ -160,7 +160,7 @@ std::string estimate_left(double total, double elapsed) {
 // before its first state (the preparation could not reach sample.phi) writes no summary either.
 bool any_run_file(const Scene& scene) {
   for (const SampleId& id : campaign_samples(scene))
-    if (std::filesystem::exists(sample_file(scene, id))) return true;
+    if (RunFile::present(sample_file(scene, id))) return true;
   return false;
 }
 
@@ -186,7 +186,7 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
     std::map<int, int> slot;
     for (const int k : indices) {
       const std::string path = sample_file(scene, samples[k]);
-      const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
+      const int saved = RunFile::present(path) ? RunFile::state_count(path) : 0;
       slot[k] = int(planned.size());
       planned.push_back({samples[k].type, plans.at(samples[k].type), saved});
     }
@@ -199,10 +199,8 @@ int run_here(const Scene& scene, const std::vector<SampleId>& samples, const std
       const std::string name = fmt::format("{}_s{}", sample_type_name(id.type), id.seed);
       int stages_run = 0;
       const std::string path = sample_file(scene, id);
-      const int saved = std::filesystem::exists(path) ? RunFile::state_count(path) : 0;
-      if (saved > 0 && saved < int(plans.at(id.type).size()))
-        fmt::print("{}: resumed from state {}\n", path, saved - 1);
       SampleCallbacks cb;
+      cb.resumed = [&](int saved) { fmt::print("{}: resumed from state {}\n", path, saved - 1); };
       cb.lockstep = lockstep;
       cb.progress_seconds = scene.output.progress_seconds;
       cb.observers = scene_observers(scene);

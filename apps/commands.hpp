@@ -23,6 +23,7 @@ struct Subcommand {
 Subcommand add_run_command(CLI::App& app, const GlobalOptions& global, const Ensemble& ensemble,
                            const std::string& self);
 Subcommand add_info_command(CLI::App& app);
+Subcommand add_repair_command(CLI::App& app);
 Subcommand add_export_command(CLI::App& app);
 Subcommand add_render_command(CLI::App& app);
 Subcommand add_analyze_command(CLI::App& app);

@@ -42,6 +42,7 @@ int dispatch(int argc, char** argv, const cohdem::app::Ensemble& ensemble) {
     // The worker processes are this program, wherever they change directory and however it was called.
     add_run_command(app, global, ensemble, this_program(argv[0])),
     add_info_command(app),
+    add_repair_command(app),
     add_export_command(app),
     add_render_command(app),
     add_analyze_command(app),

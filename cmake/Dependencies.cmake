@@ -25,6 +25,8 @@ if(COHDEM_CUDA)
 endif()
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(PNG REQUIRED)
+# SHA-256 of the run files (host/io/sha256.hpp).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(Freetype REQUIRED)
 find_package(tomlplusplus REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)

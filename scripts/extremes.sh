@@ -87,10 +87,12 @@ EOF
 # `overlap` puts every odd disk onto its predecessor, overlapping by half the sum of the radii;
 # `coincident` puts disk 1 on disk 0's centre. A resumed run starts from that state.
 damage() {
-  "$py" - "$1" "$2" <<'EOF'
+  "$py" - "$1" "$2" "$(dirname "${BASH_SOURCE[0]}")" <<'EOF'
 import glob, sys
 import h5py, numpy as np
-path = glob.glob(sys.argv[1] + "/*.h5")[0]
+sys.path.insert(0, sys.argv[3])
+import rebind_run
+path = glob.glob(sys.argv[1] + "/type*_s*.h5")[0]
 with h5py.File(path, "r+") as f:
     for name in sorted(f["states"])[1:]:
         del f["states"][name]
@@ -104,6 +106,9 @@ with h5py.File(path, "r+") as f:
         sy[k] = sy[k - 1]
     p["sx"][...] = sx
     p["sy"][...] = sy
+    del p  # the state file closes with its last open object: before it is sealed below
+# An edit made on purpose: bound to the run again (its checksums and seals), as cohdem never would.
+rebind_run.main(path)
 EOF
 }
 

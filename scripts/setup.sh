@@ -31,7 +31,7 @@ say() { printf '[setup] %s\n' "$*"; }
 sudo_if() { if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi; }
 
 packages=(build-essential cmake pkg-config dpkg-dev xz-utils
-  libeigen3-dev libsuitesparse-dev libfftw3-dev libosmesa6-dev libhdf5-dev libpng-dev
+  libeigen3-dev libsuitesparse-dev libfftw3-dev libosmesa6-dev libhdf5-dev libpng-dev libssl-dev
   libfreetype-dev fonts-dejavu-core
   libcli11-dev libtomlplusplus-dev libfmt-dev
   libopenmpi-dev openmpi-bin

@@ -64,6 +64,7 @@ add_test(NAME doc_references COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR
 add_test(NAME doc_references_catches COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/doc_references_fails.sh
          ${PROJECT_SOURCE_DIR})
 cohdem_add_test(test_run_file SOURCES test_run_file.cpp LIBS cohdem_io cohdem::hdf5)
+cohdem_add_test(test_run_identity SOURCES test_run_identity.cpp LIBS cohdem_io cohdem::hdf5)
 # The field tables drive every list of the fields (copies, run file, order, watchdog, digest).
 cohdem_add_test(test_field_tables SOURCES test_field_tables.cpp LIBS cohdem_io cohdem::hdf5)
 # Host-layer tests.

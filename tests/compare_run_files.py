@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 """Exit 0 when two run files hold the same states, bit for bit (wall-clock times aside: the
-attributes wall_seconds and *_seconds)."""
+attributes wall_seconds and *_seconds; and the runs' identity, which names their scene's text, its
+output settings among them)."""
 import sys
 
 import h5py
 import numpy as np
 
-IGNORED = {"wall_seconds"}
+IGNORED = {"wall_seconds", "identity"}
 
 
 def items(group, prefix=""):

@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "host/io/file_seal.hpp"
 #include "host/io/run_file.hpp"
 #include "host/state/finite_watchdog.hpp"
 #include "kernels/contact_law.hpp"
@@ -247,6 +248,8 @@ TEST_F(FieldTables, ReadingAStateNeedsEveryColumn) {
     ASSERT_GE(file, 0);
     ASSERT_GE(H5Ldelete(file, (group + "/" + name).c_str(), H5P_DEFAULT), 0) << name;
     H5Fclose(file);
+    // Sealed again: the seal would refuse any edit; this one is for the reader's own checks.
+    run_file_detail::seal_file(path + ".states/00000.h5");
     try {
       RunFile::read_state(path, 0);
       ADD_FAILURE() << "read without dataset " << name;

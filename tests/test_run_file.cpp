@@ -22,168 +22,17 @@
 #include <thread>
 #include <type_traits>
 
+#include "host/io/file_seal.hpp"
+#include "host/io/run_file_hdf5.hpp"
 #include "host/state/finite_watchdog.hpp"
+#include "run_file_fixture.hpp"
 
 namespace cohdem {
 namespace {
 
+using namespace run_file_test;
 namespace fs = std::filesystem;
 
-// A state whose every value derives from `seed`, with awkward finite doubles (-0, subnormal,
-// the extremes) among them so that any conversion would show. (NaN and infinities are refused:
-// NonFiniteStateIsRefusedAndFileUnchanged.)
-StateRecord make_record(int seed, int n_particles, int n_contacts) {
-  std::mt19937_64 rng(1000 + seed);
-  std::uniform_real_distribution<double> u(-10.0, 10.0);
-  StateRecord r;
-  ParticleSnapshot& p = r.state.particles;
-  p.resize(n_particles);
-  ParticleSnapshot::for_each_column([&](const auto& column) {  // every column of the table
-    for (auto& x : p.*column.values) x = u(rng);
-  });
-  // What a loaded state must satisfy (state_checks.hpp): positive sizes, positions in [0, 1).
-  for (auto* column : {&p.diameter, &p.mass, &p.inertia})
-    for (double& x : *column) x = std::abs(x) + 0.1;
-  for (auto* column : {&p.sx, &p.sy})
-    for (double& x : *column) x = (x + 10.0) / 20.0 * 0.999;
-  if (n_particles >= 4) {
-    p.fx[0] = p.sx[0] = -0.0;
-    p.fx[1] = p.sy[1] = std::numeric_limits<double>::denorm_min();
-    p.fx[2] = std::numeric_limits<double>::max();
-    p.fx[3] = std::numeric_limits<double>::lowest();
-  }
-  // Distinct pairs i < j, sorted, in every valid state of the bit set.
-  ContactSnapshot& c = r.state.contacts;
-  std::uniform_int_distribution<int> index(0, std::max(0, n_particles - 1)), state(0, 4);
-  const unsigned char states[5] = {1, 2, 6, 10, 14};
-  std::set<std::pair<int, int>> pairs;
-  while (int(pairs.size()) < n_contacts) {
-    const int a = index(rng), b = index(rng);
-    if (a != b) pairs.insert({std::min(a, b), std::max(a, b)});
-  }
-  for (const auto& pair : pairs) {
-    const int i = pair.first, j = pair.second;  // named, not bound: a lambda captures them
-    ContactSnapshot::for_each_column([&](const auto& column) {  // every column: disks, state bits, values
-      using T = typename std::decay_t<decltype(column)>::value_type;
-      if constexpr (std::is_same_v<T, int>) {
-        (c.*column.values).push_back(column.values == &ContactSnapshot::i ? i : j);
-      } else if constexpr (std::is_same_v<T, unsigned char>) {
-        (c.*column.values).push_back(states[state(rng)]);
-      } else {
-        (c.*column.values).push_back(u(rng));
-      }
-    });
-  }
-  r.state.cell.length[0] = 40 + u(rng);
-  r.state.cell.length[1] = 40 + u(rng);
-  r.state.cell.rate[0] = u(rng);
-  r.state.cell.rate[1] = u(rng);
-  r.state.time = 1e3 * seed + u(rng);
-  r.state.step = 123456789012LL + seed;
-  r.state.pressure = 0.01 * std::pow(10.0, seed / 8.0);
-  for (auto& row : r.state.stress)
-    for (double& x : row) x = u(rng);
-  r.label = "P*=" + std::to_string(r.state.pressure) + " (state " + std::to_string(seed) + ")";
-  r.criteria = {seed % 2 == 0, seed % 3 == 0, true, seed % 5 != 0};
-  r.equilibrated = r.criteria.all();
-  r.wall_seconds = 1.5 * seed + 0.25;
-  return r;
-}
-
-// Rows that go with state `seed`: 0, 1 or 2 of them.
-std::vector<TimeSeriesRow> make_rows(int seed) {
-  std::vector<TimeSeriesRow> rows;
-  for (int k = 0; k < seed % 3; ++k) {
-    const double b = 100.0 * seed + k;
-    rows.push_back({b, b + 0.1, b + 0.2, b + 0.3, b + 0.4, b + 0.5, b + 0.6, b + 0.7, b + 0.8});
-  }
-  return rows;
-}
-
-template <class T>
-void expect_bitwise(const std::vector<T>& a, const std::vector<T>& b, const char* what) {
-  ASSERT_EQ(a.size(), b.size()) << what;
-  EXPECT_TRUE(a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0) << what;
-}
-
-// "00007": the name of a state's group and of its file.
-std::string run_file_state_name(int index) {
-  char name[16];
-  std::snprintf(name, sizeof name, "%05d", index);
-  return name;
-}
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void expect_same(const StateRecord& a, const StateRecord& b) {
-  ParticleSnapshot::for_each_column([&](const auto& column) {
-    expect_bitwise(a.state.particles.*column.values, b.state.particles.*column.values, column.name);
-  });
-  ContactSnapshot::for_each_column([&](const auto& column) {
-    expect_bitwise(a.state.contacts.*column.values, b.state.contacts.*column.values, column.name);
-  });
-  for (int k = 0; k < 2; ++k) {
-    EXPECT_TRUE(same_bits(a.state.cell.length[k], b.state.cell.length[k]));
-    EXPECT_TRUE(same_bits(a.state.cell.rate[k], b.state.cell.rate[k]));
-    for (int l = 0; l < 2; ++l) EXPECT_TRUE(same_bits(a.state.stress[k][l], b.state.stress[k][l]));
-  }
-  EXPECT_TRUE(same_bits(a.state.time, b.state.time));
-  EXPECT_EQ(a.state.step, b.state.step);
-  EXPECT_TRUE(same_bits(a.state.pressure, b.state.pressure));
-  EXPECT_EQ(a.label, b.label);
-  EXPECT_EQ(a.equilibrated, b.equilibrated);
-  EXPECT_EQ(a.criteria.force, b.criteria.force);
-  EXPECT_EQ(a.criteria.moment, b.criteria.moment);
-  EXPECT_EQ(a.criteria.stress, b.criteria.stress);
-  EXPECT_EQ(a.criteria.kinetic, b.criteria.kinetic);
-  EXPECT_TRUE(same_bits(a.wall_seconds, b.wall_seconds));
-}
-
-void expect_rows(const std::vector<TimeSeriesRow>& got, const std::vector<TimeSeriesRow>& want) {
-  ASSERT_EQ(got.size(), want.size());
-  EXPECT_TRUE(got.empty() || std::memcmp(got.data(), want.data(), got.size() * sizeof(TimeSeriesRow)) == 0);
-}
-
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-void write_bytes(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
-}
-
-// Expects `call` to throw std::runtime_error whose message contains the path and `words`.
-template <class F>
-void expect_error(F call, const std::string& path, const std::string& words) {
-  try {
-    call();
-    ADD_FAILURE() << "no exception for " << path;
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(path), std::string::npos) << msg;
-    EXPECT_NE(msg.find(words), std::string::npos) << msg;
-  }
-}
-
-class RunFileTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string templ = (fs::temp_directory_path() / "cohdem_run_file_XXXXXX").string();
-    ASSERT_NE(::mkdtemp(templ.data()), nullptr);
-    dir_ = templ;
-  }
-  void TearDown() override {
-    // Every HDF5 file and object opened by the run file was closed again.
-    EXPECT_EQ(H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL), 0);
-    fs::remove_all(dir_);
-  }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
-};
-
-const std::string kScene = "# scene\n[material]\nmu = 0.5\n[program]\nlabel = \"P* \xE2\x89\xA5 0.01\"\n";
 
 TEST_F(RunFileTest, ThreeStatesRoundTripBitwise) {
   const std::string file = path("run.h5");
@@ -339,6 +188,9 @@ TEST_F(RunFileTest, DamagedStatesAreReportedNamingTheValue) {
       damage_state_dataset(file, c.dataset, c.integer, H5T_NATIVE_INT);
     else
       damage_state_dataset(file, c.dataset, c.real, H5T_NATIVE_DOUBLE);
+    // Any edit is caught by the seal first; sealed again, by the check of the value itself.
+    expect_error([&] { RunFile::read_state(file, 0); }, file, "checksum does not match its seal");
+    run_file_detail::seal_file(file + ".states/00000.h5");
     expect_error([&] { RunFile::read_state(file, 0); }, file, std::string("state 00000 is damaged: ") + c.words);
     EXPECT_EQ(RunFile::read_records(file).size(), 1u);  // the attributes are intact
   }
@@ -385,8 +237,8 @@ TEST_F(RunFileTest, TruncatedFileIsReportedClearly) {
     SCOPED_TRACE(fraction);
     const std::string cut = path("cut.h5");
     write_bytes(cut, bytes.substr(0, std::size_t(fraction * double(bytes.size()))));
-    expect_error([&] { RunFile::state_count(cut); }, cut, "truncated or corrupt HDF5 file");
-    expect_error([&] { RunFile::read_state(cut, 0); }, cut, "truncated or corrupt HDF5 file");
+    expect_error([&] { RunFile::state_count(cut); }, cut, "truncated or corrupt: it holds");
+    expect_error([&] { RunFile::read_state(cut, 0); }, cut, "bytes it was written with");
     expect_error([&] { RunFile::append(cut, make_record(5, 4, 1), {}); }, cut, "truncated or corrupt");
   }
   // Cut inside the superblock: no longer recognisable as HDF5 at all.
@@ -565,16 +417,7 @@ void make_format_three(const std::string& file) {
   const hid_t series = H5Gcreate2(f, "timeseries", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   const hsize_t count = rows.size();
   const hid_t space = H5Screate_simple(1, &count, nullptr);
-  const std::pair<const char*, double TimeSeriesRow::*> fields[] = {{"time", &TimeSeriesRow::time},
-                                                                    {"L1", &TimeSeriesRow::L1},
-                                                                    {"L2", &TimeSeriesRow::L2},
-                                                                    {"sigma1", &TimeSeriesRow::sigma1},
-                                                                    {"sigma2", &TimeSeriesRow::sigma2},
-                                                                    {"kinetic", &TimeSeriesRow::kinetic},
-                                                                    {"max_force", &TimeSeriesRow::max_force},
-                                                                    {"max_moment", &TimeSeriesRow::max_moment},
-                                                                    {"z", &TimeSeriesRow::z}};
-  for (const auto& [field, member] : fields) {
+  for (const auto& [field, member] : run_file_detail::kSeriesFields) {
     std::vector<double> column;
     for (const TimeSeriesRow& r : rows) column.push_back(r.*member);
     const hid_t d = H5Dcreate2(series, field, H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -589,6 +432,8 @@ void make_format_three(const std::string& file) {
   H5Aclose(version);
   H5Fclose(f);
   fs::remove_all(file + ".states");
+  // Formats before 5 had no seal: the HDF5 file begins at byte 0.
+  write_bytes(file, bytes_of(file).substr(run_file_detail::kSealBytes));
 }
 
 // Format 3 kept the states and the whole time series inside the run file: such files are still

@@ -3,7 +3,10 @@
 // exit statuses, apps/exit_status.cpp): an input file the command cannot use is the user's to
 // mend; an output the system would not take (a full disk, a folder without permission) is not a
 // fault of the input at all.
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace cohdem {
 
@@ -21,5 +24,12 @@ class OutputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The system's reason for a failed file operation, in words: a permission problem says
+// "permission denied", the others as the system says them ("No space left on device").
+inline std::string reason_of(int err) {
+  if (err == EACCES || err == EPERM) return "permission denied";
+  return std::strerror(err);
+}
 
 }  // namespace cohdem

@@ -1,5 +1,6 @@
 #include "host/io/run_file.hpp"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "host/io/file_seal.hpp"
 #include "host/io/run_file_hdf5.hpp"
 #include "host/io/safe_replace.hpp"
 #include "host/state/finite_watchdog.hpp"
@@ -21,17 +23,6 @@ namespace fs = std::filesystem;
 using namespace run_file_detail;
 
 namespace {
-
-using SeriesField = double TimeSeriesRow::*;
-constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {{"time", &TimeSeriesRow::time},
-                                                                 {"L1", &TimeSeriesRow::L1},
-                                                                 {"L2", &TimeSeriesRow::L2},
-                                                                 {"sigma1", &TimeSeriesRow::sigma1},
-                                                                 {"sigma2", &TimeSeriesRow::sigma2},
-                                                                 {"kinetic", &TimeSeriesRow::kinetic},
-                                                                 {"max_force", &TimeSeriesRow::max_force},
-                                                                 {"max_moment", &TimeSeriesRow::max_moment},
-                                                                 {"z", &TimeSeriesRow::z}};
 
 using MeasureField = double EquilibriumMeasures::*;
 constexpr std::pair<const char*, MeasureField> kMeasureFields[] = {
@@ -134,57 +125,90 @@ void write_rows(const Io& io, hid_t state, const std::vector<TimeSeriesRow>& row
   }
 }
 
-std::vector<TimeSeriesRow> read_rows(const Io& io, hid_t series) {
+// The rows of `series`; `owner` names them in a message ("state 00001 (FILE)", "the time series").
+std::vector<TimeSeriesRow> read_rows(const Io& io, hid_t series, const std::string& owner) {
   std::vector<TimeSeriesRow> rows;
   bool first = true;
   for (const auto& [field, member] : kSeriesFields) {
     const std::vector<double> column = read_array<double>(io, series, field);
     if (first) rows.resize(column.size());
     first = false;
-    if (column.size() != rows.size()) io.corrupt("time-series columns of unequal lengths");
+    if (column.size() != rows.size())
+      unreadable(io.path, owner + " is damaged: its time-series columns have unequal lengths (timeseries/" +
+                              field + " " + std::to_string(column.size()) + ", timeseries/time " +
+                              std::to_string(rows.size()) + ")");
     for (std::size_t k = 0; k < column.size(); ++k) {
-      if (!std::isfinite(column[k])) io.corrupt("timeseries/" + std::string(field) + " holds a non-finite value");
+      if (!std::isfinite(column[k]))
+        unreadable(io.path, owner + " is damaged: timeseries/" + field + "[" + std::to_string(k) +
+                                "] = " + std::to_string(column[k]) + " is not finite");
       rows[k].*member = column[k];
     }
   }
   return rows;
 }
 
-Handle create_file(const Io& io) {
-  return io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, file_access(io)), H5Fclose,
-                  "creating the file");
+// "state 00001 (RUN.h5.states/00001.h5)" in format 4 on, "state 00001" before.
+std::string state_owner(const Io& io, hid_t file, int index) {
+  const std::string name = "state " + state_name(index);
+  return format_of(io, file) >= kFirstFormatWithStateFiles ? name + " (" + linked_state_file(io, file, index) + ")"
+                                                           : name;
 }
 
-// Writes the scene and the empty group of states into a new file at `io.path`.
-void write_new_file(const Io& io, const std::string& scene_text) {
+// A new file with room for its seal (file_seal.hpp) before HDF5's first byte.
+Handle create_file(const Io& io) {
+  Handle fcpl = io.check(H5Pcreate(H5P_FILE_CREATE), H5Pclose, "creating file properties");
+  io.check(H5Pset_userblock(fcpl, kSealBytes), "creating file properties");
+  return io.check(H5Fcreate(io.path.c_str(), H5F_ACC_TRUNC, fcpl, file_access(io)), H5Fclose, "creating the file");
+}
+
+// Writes the scene, the run's identity, the empty group of states and the empty table of their
+// checksums into a new file at `io.path`, sealed.
+void write_new_file(const Io& io, const std::string& scene_text, const std::string& identity) {
   Handle file = create_file(io);
   const int version = RunFile::format_version;
   write_attr(io, file, "format", std::string(kRunFileFormat));
   write_attr(io, file, "format_version", &version);
   write_attr(io, file, "scene", scene_text);
+  write_attr(io, file, "identity", identity);
   create_group(io, file, "states");
+  create_checksum_table(io, file);
   io.check(file.close(), "closing");
+  seal_file(io.path);
+}
+
+// The folder of a run's state files, made if needed; never a symbolic link, through which the
+// states of this run would be written into another's folder.
+void prepare_states_folder(const std::string& run_path) {
+  const std::string folder = states_folder(run_path);
+  struct stat st;
+  if (::lstat(folder.c_str(), &st) == 0) {
+    if (S_ISLNK(st.st_mode))
+      unreadable(run_path, "its folder of states " + folder +
+                               " is a symbolic link: a run's states are kept in a folder of its own, beside its run "
+                               "file, never written through a link into another folder");
+    if (!S_ISDIR(st.st_mode))
+      unreadable(run_path, folder + " is not a folder (the run file keeps its states in it)");
+    return;
+  }
+  if (errno != ENOENT) unwritable(folder, std::string("cannot be examined: ") + reason_of(errno));
+  if (::mkdir(folder.c_str(), 0777) != 0) unwritable(folder, std::string("cannot be created: ") + reason_of(errno));
+  fsync_path(directory_of(folder), true);
 }
 
 // The state file of state `index`, written aside and renamed into place (an orphan left by an
-// interrupted append, never linked, is replaced).
+// interrupted append, never linked, is replaced), bound to its run and sealed.
 void write_state_file(const std::string& run_path, int index, const StateRecord& record,
-                      const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli) {
-  const std::string folder = states_folder(run_path);
-  std::error_code ec, ignored;
-  const bool made = fs::create_directory(folder, ec);
-  if (!fs::is_directory(folder, ignored))
-    unwritable(folder, ec && ec != std::errc::file_exists
-                           ? "cannot be created: " + ec.message()
-                           : std::string("is not a folder (the run file keeps its states in it)"));
-  if (made) fsync_path(directory_of(folder), true);
+                      const std::vector<TimeSeriesRow>& rows, const ModuliResult* moduli, const std::string& identity,
+                      const std::string& checksum) {
   write_aside_and_rename(state_file(run_path, index), [&](const std::string& tmp) {
     const Io io{tmp};
     Handle file = create_file(io);
     write_state(io, file, record);
+    write_state_identity(io, file, identity, index, checksum);
     write_rows(io, file, rows);
     if (moduli) write_moduli_group(io, file, *moduli);
     io.check(file.close(), "closing");
+    seal_file(tmp);
   });
 }
 
@@ -200,14 +224,15 @@ void link_state(const Io& io, hid_t file, const std::string& run_path, int index
 
 }  // namespace
 
-void RunFile::create(const std::string& path, const std::string& scene_text) {
+void RunFile::create(const std::string& path, const std::string& scene_text, const std::string& sample) {
   init_hdf5();
   std::error_code ec;
   if (fs::exists(fs::symlink_status(path, ec))) unwritable(path, "already exists (a run file is never overwritten)");
   // Built aside and linked into place, so a crash never leaves a half-written file at `path`.
   const std::string tmp = path + ".tmp";
+  clear_temporary(tmp);
   try {
-    write_new_file(Io{tmp}, scene_text);
+    write_new_file(Io{tmp}, scene_text, identity_of(scene_text, sample));
     fsync_path(tmp, false);
   } catch (const std::runtime_error& e) {
     fs::remove(tmp, ec);
@@ -221,7 +246,7 @@ void RunFile::create(const std::string& path, const std::string& scene_text) {
     if (!no_links || fs::exists(fs::symlink_status(path, ec))) {
       fs::remove(tmp, ec);
       if (err == EEXIST || no_links) unwritable(path, "already exists (a run file is never overwritten)");
-      unwritable(path, std::string("cannot be written: ") + std::strerror(err));
+      unwritable(path, std::string("cannot be written: ") + reason_of(err));
     }
     fs::rename(tmp, path, ec);
     if (ec) {
@@ -241,29 +266,49 @@ void RunFile::append(const std::string& path, const StateRecord& record, const s
     throw std::invalid_argument("RunFile::append: state \"" + record.label + "\" refused, file unchanged: " + problem);
   const Io io{path};
   int index = 0;
+  std::string identity;
   {
     Handle file = open_run(io, H5F_ACC_RDONLY);
     const int version = format_of(io, file);
     if (version != format_version)
-      // A file this build reads but never extends: neither damaged nor a failed write.
-      throw std::runtime_error(path + ": format_version " + std::to_string(version) +
-                               " is read, never extended (this build appends to format " +
-                               std::to_string(format_version) + "; run the scene again into a new directory)");
+      // A file this build reads but never extends: damaged it is not, but no input to extend.
+      unreadable(path, "format_version " + std::to_string(version) + " is read, never extended (this build appends to "
+                           "format " + std::to_string(format_version) + ", whose states carry the checksums a resume "
+                           "checks; run the scene again into a new directory)");
     index = count_states(io, file);
+    const RunIdentity run = read_identity(io, file);
+    if (int(run.checksums.size()) != index)
+      io.corrupt("its table of checksums has " + std::to_string(run.checksums.size()) + " rows for " +
+                 std::to_string(index) + " states");
+    identity = run.identity;
   }
+  // Every place the append writes through, checked before the first is written.
+  for (const std::string& place : {state_file(path, index) + ".tmp", path + ".tmp"})
+    if (const std::string problem = foreign_temporary(place); !problem.empty()) throw InputFileError(problem);
+  const std::string checksum = arrays_checksum(record.state, rows);
   // The state's file first, then the link that makes it part of the run: a crash between the two
   // leaves an orphan state file that no reader sees and the next append replaces.
   try {
-    write_state_file(path, index, record, rows, moduli);
+    prepare_states_folder(path);
+    write_state_file(path, index, record, rows, moduli, identity, checksum);
     edit_copy_and_rename(path, [&](const std::string& tmp) {
       const Io copy{tmp};
       Handle file = open_run(copy, H5F_ACC_RDWR);
       link_state(copy, file, path, index);
+      append_checksum(copy, file, index, checksum);
       copy.check(file.close(), "closing");
+      seal_file(tmp);
     });
+  } catch (const InputFileError&) {
+    throw;  // something in the run's folder that is none of ours: named, nothing written
   } catch (const std::exception& e) {
     unwritable(path, std::string("append failed, file unchanged: ") + e.what());
   }
+}
+
+bool RunFile::present(const std::string& path) {
+  struct stat st;
+  return ::lstat(path.c_str(), &st) == 0 || errno != ENOENT;
 }
 
 int RunFile::state_count(const std::string& path) {
@@ -361,7 +406,22 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   // Nothing damaged reaches a simulation, an analysis or a picture.
   if (const std::string problem = state_problem(s); !problem.empty())
     unreadable(path, "state " + name + " is damaged: " + problem);
+  // Format 5: the arrays read are those the checksum was taken of when the state was saved (the
+  // seal already vouches for the file's bytes; this holds the arrays to them past HDF5 as well).
+  if (format_of(io, file) >= kFirstSealedFormat) {
+    const std::vector<TimeSeriesRow> rows = read_rows(io, open_group(io, g, "timeseries"), state_owner(io, file, index));
+    if (arrays_checksum(s, rows) != read_string_attr(io, g, "checksum"))
+      unreadable(path, "state " + name + " (" + linked_state_file(io, file, index) +
+                           ") is damaged: its arrays differ from those it was saved with (their SHA-256 checksum does "
+                           "not match)");
+  }
   return r;
+}
+
+int RunFile::format_version_of(const std::string& path) {
+  const Io io{path};
+  Handle file = open_run(io, H5F_ACC_RDONLY);
+  return format_of(io, file);
 }
 
 std::vector<StateRecord> RunFile::read_records(const std::string& path) {
@@ -376,12 +436,18 @@ std::vector<StateRecord> RunFile::read_records(const std::string& path) {
 std::vector<TimeSeriesRow> RunFile::read_timeseries(const std::string& path) {
   const Io io{path};
   Handle file = open_run(io, H5F_ACC_RDONLY);
-  if (format_of(io, file) < kFirstFormatWithStateFiles) return read_rows(io, open_group(io, file, "timeseries"));
+  if (format_of(io, file) < kFirstFormatWithStateFiles)
+    return read_rows(io, open_group(io, file, "timeseries"), "the time series");
   // Format 4: each state holds the rows of its stage; the series is their concatenation.
   std::vector<TimeSeriesRow> rows;
   const int n = count_states(io, file);
+  // Format 5: each state's arrays checked against its checksum first (read_state), as every
+  // reader of rows or arrays does.
+  if (format_of(io, file) >= kFirstSealedFormat)
+    for (int k = 0; k < n; ++k) read_state(path, k);
   for (int k = 0; k < n; ++k) {
-    const std::vector<TimeSeriesRow> more = read_rows(io, open_group(io, open_state(io, file, k), "timeseries"));
+    const std::vector<TimeSeriesRow> more =
+        read_rows(io, open_group(io, open_state(io, file, k), "timeseries"), state_owner(io, file, k));
     rows.insert(rows.end(), more.begin(), more.end());
   }
   return rows;

@@ -5,6 +5,8 @@
 // DamagedRunFile where a file is read, an OutputError where one is written (file_errors.hpp).
 #include <hdf5.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -42,19 +44,27 @@ inline void init_hdf5() {
   (void)once;
 }
 
-// The most specific entry of HDF5's error stack (e.g. "truncated file: eof = ..."), for context.
+// What HDF5's error stack says, in the user's words: its file driver records the system's errno
+// of a failed read or write, told as the system tells it (": No space left on device"); a file
+// shorter than its own end of data is told as truncated. HDF5's own texts (buffer addresses, byte
+// counts, function names) never reach a message. "" when the stack holds neither.
 inline std::string hdf5_detail() {
-  std::string detail;
+  struct Found {
+    int err = 0;
+    bool truncated = false;
+  } found;
   H5Ewalk2(
       H5E_DEFAULT, H5E_WALK_UPWARD,
-      [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
-        if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+      [](unsigned, const H5E_error2_t* e, void* out) -> herr_t {
+        auto& f = *static_cast<Found*>(out);
+        if (!e->desc) return 0;
+        if (const char* at = std::strstr(e->desc, "errno = "); at && f.err == 0) f.err = std::atoi(at + 8);
+        if (std::strstr(e->desc, "truncated file")) f.truncated = true;
         return 0;
       },
-      &detail);
-  for (char& c : detail)
-    if (c == '\n') c = ' ';  // HDF5's write errors carry a ctime() line
-  return detail.empty() ? std::string() : " (" + detail + ")";
+      &found);
+  if (found.err > 0) return ": " + reason_of(found.err);
+  return found.truncated ? " (the file is truncated)" : "";
 }
 
 // Owns one HDF5 identifier and closes it with the matching H5?close.
@@ -238,6 +248,18 @@ std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
   return v;
 }
 
+// The fields of a time-series row, in the order of their datasets.
+using SeriesField = double TimeSeriesRow::*;
+inline constexpr std::pair<const char*, SeriesField> kSeriesFields[] = {{"time", &TimeSeriesRow::time},
+                                                                        {"L1", &TimeSeriesRow::L1},
+                                                                        {"L2", &TimeSeriesRow::L2},
+                                                                        {"sigma1", &TimeSeriesRow::sigma1},
+                                                                        {"sigma2", &TimeSeriesRow::sigma2},
+                                                                        {"kinetic", &TimeSeriesRow::kinetic},
+                                                                        {"max_force", &TimeSeriesRow::max_force},
+                                                                        {"max_moment", &TimeSeriesRow::max_moment},
+                                                                        {"z", &TimeSeriesRow::z}};
+
 // --- shared by the parts of the run file (run_file*.cpp, analysis/run_file_analysis.cpp) ------
 
 // The first format that keeps each state in a state file of its own (formats 2-3: groups of the
@@ -245,6 +267,8 @@ std::vector<T> read_array(const Io& io, hid_t group, const std::string& name) {
 inline constexpr int kFirstFormatWithStateFiles = 4;
 // The root attribute `format` of every run file.
 inline constexpr const char* kRunFileFormat = "cohdem-run";
+// The run file's table of the states' checksums (format 5).
+inline constexpr const char* kChecksumTable = "state_checksums";
 // File access of every file written or read: SEMI, so that closing a file fails if an object is
 // still open, instead of silently leaving it open (unflushed) until that object closes.
 Handle file_access(const Io& io);
@@ -266,6 +290,31 @@ Handle open_state(const Io& io, hid_t file, int index);
 std::string linked_state_file(const Io& io, hid_t file, int index);
 // Writes `moduli` as the moduli group of the state group `state` (replacing an earlier one).
 void write_moduli_group(const Io& io, hid_t state, const ModuliResult& moduli);
+
+// The first format whose files are sealed (file_seal.hpp) and whose states carry the run's
+// identity, their index and the checksum of their arrays.
+inline constexpr int kFirstSealedFormat = 5;
+
+// What binds the state files to their run (format 5): the run file's `identity` and its table of
+// the states' checksums, row k state k's (run_file_identity.cpp).
+struct RunIdentity {
+  std::string identity;
+  std::vector<std::string> checksums;
+};
+// "sample type1_s1; scene sha256:<64 hex digits of the scene's text>" ("" sample: the scene only).
+std::string identity_of(const std::string& scene_text, const std::string& sample);
+// The SHA-256 of a state's arrays and of the time-series rows of its stage (docs/FILE_FORMAT.md).
+std::string arrays_checksum(const SystemState& state, const std::vector<TimeSeriesRow>& rows);
+void create_checksum_table(const Io& io, hid_t file);
+void append_checksum(const Io& io, hid_t file, int index, const std::string& checksum);
+// Keeps rows 0..count-1 of the table.
+void shorten_checksum_table(const Io& io, hid_t file, int count);
+RunIdentity read_identity(const Io& io, hid_t file);
+void write_state_identity(const Io& io, hid_t state, const std::string& identity, int index,
+                          const std::string& checksum);
+// "" when the state group carries the run's identity, its own index and the table's checksum;
+// else what differs, in words.
+std::string identity_problem(const Io& state_io, hid_t state, const RunIdentity& run, int index);
 
 // Edits the groups of the given states, then (when given) the root of the run file, each file
 // crash-safely (safe_replace.hpp): in format 4 each state's file is edited aside and renamed

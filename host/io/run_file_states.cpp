@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "host/io/run_file.hpp"
+#include "host/io/file_seal.hpp"
 #include "host/io/run_file_hdf5.hpp"
 #include "host/io/safe_replace.hpp"
 
@@ -48,11 +49,9 @@ std::string state_file(const std::string& run_path, int index) {
 
 Handle open_run(const Io& io, unsigned flags) {
   init_hdf5();
-  std::error_code ec;
-  const auto status = fs::status(io.path, ec);
-  if (ec && ec != std::errc::no_such_file_or_directory) unreadable(io.path, "cannot be read: " + ec.message());
-  if (!fs::exists(status)) unreadable(io.path, "no such file");
-  if (fs::is_directory(status)) unreadable(io.path, "is a folder, not a run file");
+  // The bytes first: a seal that holds, or an older file that HDF5 has read once in a child
+  // process, before this process parses any of it.
+  const Seal seal = check_file(io.path, "run file");
   const htri_t is_hdf5 = H5Fis_hdf5(io.path.c_str());
   if (is_hdf5 == 0) unreadable(io.path, "not a cohdem run file (not an HDF5 file)");
   if (is_hdf5 < 0) unreadable(io.path, "cannot be read" + hdf5_detail());
@@ -71,6 +70,9 @@ Handle open_run(const Io& io, unsigned flags) {
                             (writing ? "stores results into files of formats " : "reads formats ") +
                             std::to_string(oldest) + " to " + std::to_string(RunFile::format_version) +
                             (version < oldest ? "; run the scene again into a new directory)" : ")"));
+  if (version >= kFirstSealedFormat && seal == Seal::unsealed)
+    unreadable(io.path, "damaged: a run file of format " + std::to_string(version) +
+                            " begins with its seal, and this one has none");
   return file;
 }
 
@@ -89,21 +91,37 @@ Handle open_state(const Io& io, hid_t file, int index) {
   const std::string name = state_name(index);
   H5L_info_t link;
   if (H5Lget_info(states, name.c_str(), &link, H5P_DEFAULT) < 0) io.corrupt("missing group '" + name + "'");
-  std::string target;
-  if (link.type == H5L_TYPE_EXTERNAL) {
+  if (link.type != H5L_TYPE_EXTERNAL)  // formats 2 and 3: a group of the run file
+    return io.check_read(H5Gopen2(states, name.c_str(), H5P_DEFAULT), H5Gclose, "opening group " + name);
+  // Format 4 on: the state file that the link names, checked, then opened by this process itself
+  // (not through the link, which HDF5 may resolve elsewhere), so HDF5 reads the file checked.
+  const std::string target = linked_state_file(io, file, index);
+  const std::string which = "state " + name + " (" + target + ")";
+  Seal seal = Seal::unsealed;
+  const std::string problem = file_problem(target, "state file", seal);
+  if (problem == "no such file")
     // A run file copied or moved without its folder of states: say which file is missing.
-    target = linked_state_file(io, file, index);
-    std::error_code ec;
-    if (!fs::exists(target, ec))
-      unreadable(io.path, "state " + name + " is stored in " + target +
-                              ", which is missing (a run file is copied or moved together with its folder of states)");
+    unreadable(io.path, "state " + name + " is stored in " + target +
+                            ", which is missing (a run file is copied or moved together with its folder of states)");
+  if (!problem.empty()) unreadable(io.path, which + ": " + problem);
+  const int version = format_of(io, file);
+  if (version >= kFirstSealedFormat && seal == Seal::unsealed)
+    unreadable(io.path, which + ": damaged: it carries no seal (every state file of format " + std::to_string(version) +
+                            " begins with one)");
+  // Weak closing: the file stays open while its root group does, and closes with it.
+  Handle fapl = io.check(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "creating file properties");
+  io.check(H5Pset_fclose_degree(fapl, H5F_CLOSE_WEAK), "creating file properties");
+  const hid_t state_file = H5Fopen(target.c_str(), H5F_ACC_RDONLY, fapl);
+  if (state_file < 0) unreadable(io.path, which + " cannot be read" + hdf5_detail());
+  const hid_t root = H5Gopen2(state_file, "/", H5P_DEFAULT);
+  H5Fclose(state_file);
+  if (root < 0) unreadable(io.path, which + " cannot be read" + hdf5_detail());
+  Handle g(root, H5Gclose);
+  if (version >= kFirstSealedFormat) {
+    const std::string differs = identity_problem(Io{target}, g, read_identity(io, file), index);
+    if (!differs.empty()) unreadable(io.path, which + " " + differs);
   }
-  const hid_t id = H5Gopen2(states, name.c_str(), H5P_DEFAULT);
-  if (id < 0) {
-    if (!target.empty()) unreadable(io.path, "state file " + target + " cannot be read" + hdf5_detail());
-    io.corrupt("opening group " + name);
-  }
-  return Handle(id, H5Gclose);
+  return g;
 }
 
 std::string linked_state_file(const Io& io, hid_t file, int index) {
@@ -118,9 +136,19 @@ std::string linked_state_file(const Io& io, hid_t file, int index) {
   if (H5Lget_val(states, name.c_str(), value.data(), value.size(), H5P_DEFAULT) < 0 ||
       H5Lunpack_elink_val(value.data(), value.size(), nullptr, &target, &object) < 0 || !target)
     io.corrupt("reading the link of state " + name);
-  // Relative to the run file's folder, where HDF5 looks first as well.
+  // Every link this build writes is RUN.h5.states/NNNNN.h5, relative to the run file's folder: one
+  // that leaves it (an absolute path, "..") names another run's file, or none.
   const fs::path where(target);
-  return where.is_absolute() ? where.string() : (fs::path(directory_of(io.path)) / where).string();
+  std::vector<std::string> parts;
+  for (const auto& part : where) parts.push_back(part.string());
+  const std::string folder = parts.empty() ? std::string() : parts.front();
+  const bool inside = !where.is_absolute() && parts.size() == 2 && folder.size() > 7 &&
+                      folder.compare(folder.size() - 7, 7, ".states") == 0 && parts[1] != ".." && parts[1] != ".";
+  if (!inside)
+    unreadable(io.path, "state " + name + " links to " + std::string(target) +
+                            ", outside the run's own folder (a state's link names RUN.h5.states/NNNNN.h5, beside "
+                            "the run file)");
+  return (fs::path(directory_of(io.path)) / where).string();
 }
 
 void edit_run(const std::string& path, const std::string& what, const std::vector<int>& states,
@@ -144,12 +172,15 @@ void edit_run(const std::string& path, const std::string& what, const std::vecto
     if (id < 0) io.corrupt("cannot open");
     return Handle(id, H5Fclose);
   };
+  // Format 5: each file edited is sealed again, after HDF5 closed it and before it is renamed.
+  const bool sealed = format >= kFirstSealedFormat;
   const auto edit_file = [&](const std::string& target, const std::function<void(const Io&, hid_t)>& edit) {
     edit_copy_and_rename(target, [&](const std::string& tmp) {
       const Io io{tmp};
       Handle file = open_copy(io);
       edit(io, file);
       io.check(file.close(), "closing");
+      if (sealed) seal_file(tmp);
     });
   };
   std::string at;  // the file being edited, for the message
@@ -164,9 +195,13 @@ void edit_run(const std::string& path, const std::string& what, const std::vecto
     }
     std::vector<std::string> targets;
     {
+      // Every state checked (its bytes, its identity) before the first is written.
       const Io io{path};
       Handle file = open_run(io, H5F_ACC_RDONLY);
-      for (const int index : states) targets.push_back(linked_state_file(io, file, index));
+      for (const int index : states) {
+        open_state(io, file, index);
+        targets.push_back(linked_state_file(io, file, index));
+      }
     }
     for (std::size_t k = 0; k < states.size(); ++k) {
       const int index = states[k];

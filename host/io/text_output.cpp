@@ -13,7 +13,7 @@ namespace cohdem {
 
 TextOutput::TextOutput(const std::string& path) : path_(path), temporary_(path + ".tmp") {
   file_ = std::fopen(temporary_.c_str(), "w");
-  if (!file_) throw OutputError(fmt::format("{}: cannot write: {}", path_, std::strerror(errno)));
+  if (!file_) throw OutputError(fmt::format("{}: cannot write: {}", path_, reason_of(errno)));
 }
 
 TextOutput::~TextOutput() {
@@ -39,12 +39,12 @@ void TextOutput::commit() {
   file_ = nullptr;
   if (!written || !closed) {
     std::remove(temporary_.c_str());
-    throw OutputError(fmt::format("{}: cannot write: {}", path_, std::strerror(written ? errno : saved)));
+    throw OutputError(fmt::format("{}: cannot write: {}", path_, reason_of(written ? errno : saved)));
   }
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
     const int e = errno;
     std::remove(temporary_.c_str());
-    throw OutputError(fmt::format("{}: cannot write: {}", path_, std::strerror(e)));
+    throw OutputError(fmt::format("{}: cannot write: {}", path_, reason_of(e)));
   }
 }
 

@@ -28,7 +28,7 @@ std::vector<CampaignRow> campaign_rows(const Scene& scene) {
     for (const SampleId& id : campaign_samples(scene)) {
       if (id.type != t) continue;
       const std::string path = sample_file(scene, id);
-      if (!fs::exists(path)) continue;
+      if (!RunFile::present(path)) continue;
       std::map<int, StateRecord> states;
       for (StateRecord& r : RunFile::read_records(path)) states.emplace(r.stage, std::move(r));
       per_sample.push_back(std::move(states));

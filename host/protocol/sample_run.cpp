@@ -165,10 +165,13 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
   SystemState state;
   int next = 0;
   int state_stage = -1;  // the stage the state in memory closed
-  bool file_exists = std::filesystem::exists(path);
+  bool file_exists = RunFile::present(path);
   if (file_exists) {
     if (RunFile::scene_text(path) != scene.text)
-      throw std::runtime_error(path + " was written by another scene; choose another output.directory");
+      throw InputFileError(path + " was written by another scene; choose another output.directory");
+    // Every state this run goes on from, and what the appends write through, checked before
+    // anything is computed or written (a damaged one is named, with the way out).
+    RunFile::check_before_append(path);
     out.states = RunFile::state_count(path);
     if (out.states > 0) {
       StateRecord last = RunFile::read_state(path, out.states - 1);
@@ -178,7 +181,7 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
           last.stage == out.states - 1 ||
           (last.stage > out.states - 1 && last.stage < int(plan.size()) && plan[last.stage].on_path);
       if (last.stage < 0 || last.stage >= int(plan.size()) || !in_place)
-        throw std::runtime_error(
+        throw InputFileError(
             fmt::format("{}: state {} closes stage {}, which this scene's plan of {} stages "
                         "does not have at that place",
                         path, out.states - 1, last.stage, plan.size()));
@@ -194,6 +197,7 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       next = next_stage(plan, last);
       state_stage = last.stage;
       state = std::move(last.state);
+      if (cb.resumed && next < int(plan.size())) cb.resumed(out.states);
     }
   }
   for (int k = next; k < int(plan.size());) {
@@ -206,7 +210,7 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       for (int j = 0; j < int(records.size()); ++j)
         if (records[j].stage == stage.from) found = j;
       if (found < 0)
-        throw std::runtime_error(fmt::format("{}: no state closes stage {} ({}), which stage {} ({}) starts from",
+        throw InputFileError(fmt::format("{}: no state closes stage {} ({}), which stage {} ({}) starts from",
                                              path, stage.from, plan[stage.from].label, k, stage.label));
       state = RunFile::read_state(path, found).state;
       state_stage = stage.from;
@@ -271,8 +275,10 @@ SampleOutcome run_sample(const Scene& scene, const SampleId& id, const SampleCal
       observe(q, [&](StateObserver& o) { o.before_save(saved, attached); });
     const auto written = Clock::now();
     if (!file_exists) {  // created with its first state: a sample refused at its start leaves no file
-      std::filesystem::create_directories(scene.output.directory);
-      RunFile::create(path, scene.text);
+      std::error_code ec;
+      std::filesystem::create_directories(scene.output.directory, ec);
+      if (ec) throw OutputError(scene.output.directory + ": the output folder cannot be created: " + ec.message());
+      RunFile::create(path, scene.text, fmt::format("{}_s{}", sample_type_name(id.type), id.seed));
       file_exists = true;
     }
     // The state and what the observers attached to it: one rewrite.

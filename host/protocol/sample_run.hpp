@@ -40,6 +40,9 @@ struct StageProgress {
 struct SampleCallbacks {
   std::function<void(const StageProgress&)> progress;
   std::function<void(const Stage&, const StateRecord&)> stage_done;
+  // A run file's saved states checked and a stage left to run: the run goes on after state
+  // `saved - 1`.
+  std::function<void(int saved)> resumed;
   double progress_seconds = 5.0;
   StateObservers observers;  // per-state and per-sample work beside the run, in order
   // The batch this sample is stepped in, when run_sample runs as one of its jobs; nullptr: alone.

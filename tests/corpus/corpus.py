@@ -13,6 +13,7 @@ import hashlib
 import os
 import shutil
 import signal
+import stat
 import subprocess
 import tempfile
 import time
@@ -20,6 +21,11 @@ from typing import Callable, Dict, List, Optional, Sequence, Union
 
 # Outcomes, as printed in the counts.
 REFUSED, RAN, CRASHED, HUNG, OTHER = "refused", "run", "crashed", "hung", "other"
+# No message may show a library's own text: the program says every problem in words.
+LIBRARY_TEXT = ("filesystem error", "H5F", "H5G", "H5D", "errno =", "buf =", "terminate called")
+# Cases `as_nobody` run as this user, for whom permissions apply (root reads through every mode).
+SETPRIV = shutil.which("setpriv")
+NOBODY = 65534
 
 
 @dataclasses.dataclass
@@ -35,6 +41,14 @@ class Case:
               but for the paths in `may_create` (the output folder and its lock, which a run makes
               before its preparation can fail).
     timeout:  seconds; past them the case counts as hung.
+    also:     further substrings that the output must hold (beside `message`).
+    message_of: called with the folder after `setup`: a substring the output must hold, found
+              from the files set up (a damaged file's lengths, say).
+    decide:   called with the folder after `setup`: fields of the case (expect, message,
+              untouched) as found from the files set up (whether a bit flip can pass).
+    check:    called with the folder and the exit status after the run: a list of problems.
+    as_nobody: run as user 65534 (setpriv) when this process is root, for whom permissions
+              apply.
     """
     name: str
     args: Sequence[str]
@@ -46,6 +60,11 @@ class Case:
     may_create: Sequence[str] = ()
     timeout: float = 20.0
     env: Dict[str, str] = dataclasses.field(default_factory=dict)
+    also: Sequence[str] = ()
+    message_of: Optional[Callable[[str], str]] = None
+    decide: Optional[Callable[[str], dict]] = None
+    check: Optional[Callable[[str, Optional[int]], List[str]]] = None
+    as_nobody: bool = False
 
 
 def refused(name, args, message, **kw) -> Case:
@@ -85,13 +104,21 @@ class Context:
 
 
 def _tree(folder: str) -> Dict[str, str]:
-    """Every path under folder, with a digest of its content (folders: 'dir')."""
+    """Every path under folder, with a digest of its content (folders: 'dir'; a FIFO, socket or
+    device by its kind, never opened: a FIFO opened for reading waits for a writer for ever)."""
     out = {}
     for root, dirs, files in os.walk(folder):
         for d in dirs:
             out[os.path.relpath(os.path.join(root, d), folder)] = "dir"
         for f in files:
             p = os.path.join(root, f)
+            try:
+                mode = os.stat(p).st_mode
+                if not stat.S_ISREG(mode):
+                    out[os.path.relpath(p, folder)] = "fifo" if stat.S_ISFIFO(mode) else "special"
+                    continue
+            except OSError:
+                pass
             try:
                 with open(p, "rb") as fh:
                     out[os.path.relpath(p, folder)] = hashlib.sha1(fh.read()).hexdigest()
@@ -136,15 +163,21 @@ def run_case(ctx: Context, part: str, case: Case) -> Result:
                 f.write(content if isinstance(content, bytes) else content.encode())
         if case.setup:
             case.setup(folder)
+        found_message = case.message_of(folder) if case.message_of else None
+        if case.decide:
+            case = dataclasses.replace(case, **case.decide(folder))
     except Exception as e:  # a part's own failure, not the program's
         return Result(case, part, None, OTHER, 0.0, "", [f"setup failed: {e}"])
+    command = [ctx.cohdem, *case.args]
+    if case.as_nobody and os.geteuid() == 0 and SETPRIV:
+        command = [SETPRIV, f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups", *command]
     before = _tree(folder)
     env = dict(os.environ, OMP_NUM_THREADS="1", OMP_PROC_BIND="false")
     env.update(case.env)
     start = time.monotonic()
     rc = None
     with tempfile.TemporaryFile() as log:
-        proc = subprocess.Popen([ctx.cohdem, *case.args], cwd=folder, stdout=log, stderr=subprocess.STDOUT,
+        proc = subprocess.Popen(command, cwd=folder, stdout=log, stderr=subprocess.STDOUT,
                                 stdin=subprocess.DEVNULL, env=env, start_new_session=True)
         try:
             rc = proc.wait(timeout=case.timeout)
@@ -160,15 +193,22 @@ def run_case(ctx: Context, part: str, case: Case) -> Result:
         problems.append(f"hung: no exit within {case.timeout:g} s")
     elif rc not in case.expect and outcome != CRASHED:
         problems.append(f"exit status {rc}, expected {' or '.join(map(str, case.expect))}")
-    if case.message is not None and case.message not in output:
-        problems.append(f"the message does not contain {case.message!r}")
+    for text in [case.message, found_message, *case.also]:
+        if text is not None and text not in output:
+            problems.append(f"the message does not contain {text!r}")
+    for text in LIBRARY_TEXT:
+        if text in output:
+            problems.append(f"the message shows a library's text {text!r}")
     if case.untouched:
         after = {k: v for k, v in _tree(folder).items() if k not in case.may_create or k in before}
         if after != before:
             changed = sorted(k for k in set(before) | set(after) if before.get(k) != after.get(k))
             problems.append("it wrote or changed: " + ", ".join(changed[:5]))
-    if "terminate called" in output:
-        problems.append("an uncaught exception")
+    if case.check and rc is not None:
+        try:
+            problems += case.check(folder, rc)
+        except Exception as e:  # noqa: BLE001  (the check's own failure, said as such)
+            problems.append(f"the check after the run failed: {e}")
     if outcome == CRASHED:
         problems.append(f"crashed: exit status {rc} (a signal)")
     return Result(case, part, rc, outcome, seconds, output, problems)
