@@ -393,9 +393,11 @@ void read_record_attributes(const Io& io, hid_t g, int index, StateRecord& r) {
 
 }  // namespace
 
-StateRecord RunFile::read_state(const std::string& path, int index) {
-  const Io io{path};
-  Handle file = open_run(io, H5F_ACC_RDONLY);
+namespace {
+
+// State `index` of the open run file, with every check a reader makes; in format 5 its time-series
+// rows are read too (their checksum is taken with the arrays'), and handed to `rows` when given.
+StateRecord read_checked_state(const Io& io, hid_t file, int index, std::vector<TimeSeriesRow>* rows) {
   Handle g = open_state(io, file, index);
   const std::string name = state_name(index);
   StateRecord r;
@@ -405,17 +407,26 @@ StateRecord RunFile::read_state(const std::string& path, int index) {
   s.contacts = read_columns<ContactSnapshot>(io, open_group(io, g, "contacts"), "state " + name + ": contact");
   // Nothing damaged reaches a simulation, an analysis or a picture.
   if (const std::string problem = state_problem(s); !problem.empty())
-    unreadable(path, "state " + name + " is damaged: " + problem);
+    unreadable(io.path, "state " + name + " is damaged: " + problem);
   // Format 5: the arrays read are those the checksum was taken of when the state was saved (the
   // seal already vouches for the file's bytes; this holds the arrays to them past HDF5 as well).
   if (format_of(io, file) >= kFirstSealedFormat) {
-    const std::vector<TimeSeriesRow> rows = read_rows(io, open_group(io, g, "timeseries"), state_owner(io, file, index));
-    if (arrays_checksum(s, rows) != read_string_attr(io, g, "checksum"))
-      unreadable(path, "state " + name + " (" + linked_state_file(io, file, index) +
-                           ") is damaged: its arrays differ from those it was saved with (their SHA-256 checksum does "
-                           "not match)");
+    std::vector<TimeSeriesRow> own = read_rows(io, open_group(io, g, "timeseries"), state_owner(io, file, index));
+    if (arrays_checksum(s, own) != read_string_attr(io, g, "checksum"))
+      unreadable(io.path, "state " + name + " (" + linked_state_file(io, file, index) +
+                              ") is damaged: its arrays differ from those it was saved with (their SHA-256 checksum "
+                              "does not match)");
+    if (rows) *rows = std::move(own);
   }
   return r;
+}
+
+}  // namespace
+
+StateRecord RunFile::read_state(const std::string& path, int index) {
+  const Io io{path};
+  Handle file = open_run(io, H5F_ACC_RDONLY);
+  return read_checked_state(io, file, index, nullptr);
 }
 
 int RunFile::format_version_of(const std::string& path) {
@@ -441,13 +452,15 @@ std::vector<TimeSeriesRow> RunFile::read_timeseries(const std::string& path) {
   // Format 4: each state holds the rows of its stage; the series is their concatenation.
   std::vector<TimeSeriesRow> rows;
   const int n = count_states(io, file);
-  // Format 5: each state's arrays checked against its checksum first (read_state), as every
-  // reader of rows or arrays does.
-  if (format_of(io, file) >= kFirstSealedFormat)
-    for (int k = 0; k < n; ++k) read_state(path, k);
+  // Format 5: each state read whole, its arrays and rows checked against their checksum, as
+  // every reader of rows or arrays does.
+  const bool sealed = format_of(io, file) >= kFirstSealedFormat;
   for (int k = 0; k < n; ++k) {
-    const std::vector<TimeSeriesRow> more =
-        read_rows(io, open_group(io, open_state(io, file, k), "timeseries"), state_owner(io, file, k));
+    std::vector<TimeSeriesRow> more;
+    if (sealed)
+      read_checked_state(io, file, k, &more);
+    else
+      more = read_rows(io, open_group(io, open_state(io, file, k), "timeseries"), state_owner(io, file, k));
     rows.insert(rows.end(), more.begin(), more.end());
   }
   return rows;
