@@ -177,6 +177,20 @@ TEST_F(RunIdentityTest, LinksOutsideTheRunsFolderAreRefused) {
   EXPECT_FALSE(fs::exists(other + ".states/00002.h5"));
 }
 
+// A link removed by hand (the run file sealed again) leaves the table a row too many: the run file
+// no longer says what its states are, and is refused, not read as a shorter run.
+TEST_F(RunIdentityTest, ATableOfAnotherLengthThanTheStatesIsRefused) {
+  const std::string run = make_run("run.h5", "type1_s1", 2);
+  const hid_t f = H5Fopen(run.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  ASSERT_GE(H5Ldelete(f, "states/00001", H5P_DEFAULT), 0);
+  H5Fclose(f);
+  run_file_detail::seal_file(run);
+  expect_error([&] { RunFile::read_state(run, 0); }, run, "its table of checksums has 2 rows for 1 states");
+  expect_error([&] { RunFile::check_before_append(run); }, run, "start the run again");
+  expect_error([&] { RunFile::append(run, make_record(1, 30, 40), {}); }, run, "2 rows for 1 states");
+}
+
 // A FIFO or a folder in a file's place is refused at once: a reader that opened a FIFO for
 // reading would wait for a writer forever.
 TEST_F(RunIdentityTest, SpecialFilesAreRefusedWithoutBlocking) {

@@ -14,6 +14,7 @@
 #include "host/io/file_errors.hpp"
 #include "host/io/hdf5_probe.hpp"
 #include "host/io/run_file.hpp"
+#include "host/io/safe_replace.hpp"
 #include "host/io/sha256.hpp"
 
 namespace cohdem::run_file_detail {
@@ -37,14 +38,6 @@ struct Descriptor {
   }
 };
 
-std::string kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a folder";
-  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-  if (S_ISCHR(mode) || S_ISBLK(mode)) return "a device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 // Why `path` cannot be opened, in words.
 [[noreturn]] void refuse_open(const std::string& path, int err) {
   if (err == ENOENT) refuse(path, "no such file");
@@ -65,7 +58,7 @@ int open_regular(const std::string& path, struct stat& st) {
   }
   if (!S_ISREG(st.st_mode)) {
     ::close(fd);
-    refuse(path, "is " + kind_of(st.st_mode) + ", not a regular file");
+    refuse(path, "is " + file_kind(st.st_mode) + ", not a regular file");
   }
   return fd;
 }
@@ -130,21 +123,6 @@ Stamp stamp_of(const struct stat& st) {
 
 }  // namespace
 
-std::string regular_file_problem(const std::string& path) {
-  try {
-    struct stat st;
-    Descriptor d{open_regular(path, st)};
-  } catch (const Problem& p) {
-    return p.what;
-  }
-  return {};
-}
-
-void require_regular_file(const std::string& path) {
-  if (const std::string problem = regular_file_problem(path); !problem.empty())
-    throw DamagedRunFile(path + ": " + problem);
-}
-
 Seal check_file(const std::string& path, const char* kind) {
   Seal seal = Seal::unsealed;
   if (const std::string problem = file_problem(path, kind, seal); !problem.empty())
@@ -194,15 +172,6 @@ std::string file_problem(const std::string& path, const char* kind, Seal& seal) 
   return {};
 } catch (const Problem& p) {
   return p.what;
-}
-
-bool is_sealed(const std::string& path) try {
-  struct stat st;
-  Descriptor d{open_regular(path, st)};
-  char block[kSealBytes] = {};
-  return parse_header(block, read_at(path, d.fd, block, sizeof block, 0)).valid;
-} catch (const Problem&) {
-  return false;
 }
 
 void seal_file(const std::string& path) {

@@ -18,12 +18,8 @@ inline constexpr hsize_t kSealBytes = 512;
 
 enum class Seal { sealed, unsealed };
 
-// Opens `path` without blocking and without following more than the system does, and refuses
-// anything but a regular file: throws DamagedRunFile for a missing file, a FIFO, a device, a
-// folder or a socket, and for a file this process may not read (permission).
-void require_regular_file(const std::string& path);
-
-// Checks `path` before HDF5 reads it: Seal::sealed when its seal holds; Seal::unsealed for a plain
+// Checks `path` before HDF5 reads it, opened without blocking: anything but a regular file (a
+// FIFO, a device, a folder, a socket) is refused, as is a file this process may not read. Then: Seal::sealed when its seal holds; Seal::unsealed for a plain
 // HDF5 file (formats 2 to 4, written before seals), which is first walked by HDF5 in a child
 // process (hdf5_probe.hpp) so that a damaged one fails there, not here. Throws DamagedRunFile,
 // naming the file and the problem in words (truncated, other bytes than sealed, a damaged header,
@@ -35,14 +31,9 @@ Seal check_file(const std::string& path, const char* kind);
 // As check_file, but the problem is returned, in words without the path ("" when none), and
 // `seal` set when there is none.
 std::string file_problem(const std::string& path, const char* kind, Seal& seal);
-// The problem of `path` as require_regular_file words it, or "".
-std::string regular_file_problem(const std::string& path);
 
 // Writes the seal of the file at `path`, created with a user block of kSealBytes and closed.
 // Throws OutputError.
 void seal_file(const std::string& path);
-
-// Whether the file at `path`, whose bytes check_file accepted, carries a seal.
-bool is_sealed(const std::string& path);
 
 }  // namespace cohdem::run_file_detail

@@ -276,11 +276,7 @@ void RunFile::append(const std::string& path, const StateRecord& record, const s
                            "format " + std::to_string(format_version) + ", whose states carry the checksums a resume "
                            "checks; run the scene again into a new directory)");
     index = count_states(io, file);
-    const RunIdentity run = read_identity(io, file);
-    if (int(run.checksums.size()) != index)
-      io.corrupt("its table of checksums has " + std::to_string(run.checksums.size()) + " rows for " +
-                 std::to_string(index) + " states");
-    identity = run.identity;
+    identity = read_identity(io, file).identity;
   }
   // Every place the append writes through, checked before the first is written.
   for (const std::string& place : {state_file(path, index) + ".tmp", path + ".tmp"})

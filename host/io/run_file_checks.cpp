@@ -3,8 +3,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,12 +28,8 @@ int checked_count(const std::string& path, const std::string& what) {
     unreadable(path, "format_version " + std::to_string(version) + " is read, never " + what +
                          " (its files carry no checksums to check them by; this build " + what + " format " +
                          std::to_string(RunFile::format_version) + "; run the scene again into a new directory)");
-  const int count = count_states(io, file);
-  const RunIdentity run = read_identity(io, file);
-  if (int(run.checksums.size()) != count)
-    io.corrupt("its table of checksums has " + std::to_string(run.checksums.size()) + " rows for " +
-               std::to_string(count) + " states");
-  return count;
+  read_identity(io, file);  // its table: a row per state
+  return count_states(io, file);
 }
 
 }  // namespace

@@ -309,6 +309,7 @@ void create_checksum_table(const Io& io, hid_t file);
 void append_checksum(const Io& io, hid_t file, int index, const std::string& checksum);
 // Keeps rows 0..count-1 of the table.
 void shorten_checksum_table(const Io& io, hid_t file, int count);
+// Throws DamagedRunFile unless the table has a row per state.
 RunIdentity read_identity(const Io& io, hid_t file);
 void write_state_identity(const Io& io, hid_t state, const std::string& identity, int index,
                           const std::string& checksum);

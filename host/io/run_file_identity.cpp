@@ -108,6 +108,8 @@ RunIdentity read_identity(const Io& io, hid_t file) {
   if (n > 0 && H5Dread(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)
     io.corrupt(std::string("reading dataset '") + kChecksumTable + "'");
   for (hsize_t k = 0; k < n; ++k) run.checksums.emplace_back(bytes.data() + k * kDigits, kDigits);
+  if (const int states = count_states(io, file); int(n) != states)
+    io.corrupt("its table of checksums has " + std::to_string(n) + " rows for " + std::to_string(states) + " states");
   return run;
 }
 
@@ -132,8 +134,6 @@ std::string identity_problem(const Io& state_io, hid_t state, const RunIdentity&
   const int own = read_attr<int>(state_io, state, "index");
   if (own != index)
     return "is state " + state_name(own) + " of this run (its index), in the place of state " + state_name(index);
-  if (index >= int(run.checksums.size()))
-    return "has no row in the run file's table of checksums (" + std::to_string(run.checksums.size()) + " rows)";
   const std::string checksum = read_string_attr(state_io, state, "checksum");
   if (checksum != run.checksums[index])
     return "holds other arrays than the run saved as state " + state_name(index) + " (checksum " +

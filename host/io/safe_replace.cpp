@@ -17,9 +17,7 @@ namespace cohdem::run_file_detail {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string kind_of(mode_t mode) {
+std::string file_kind(mode_t mode) {
   if (S_ISDIR(mode)) return "a folder";
   if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
   if (S_ISLNK(mode)) return "a symbolic link";
@@ -27,6 +25,8 @@ std::string kind_of(mode_t mode) {
   if (S_ISSOCK(mode)) return "a socket";
   return "not a regular file";
 }
+
+namespace {
 
 // Copies the file `from` into a new file `to`, with the system's reason on failure (a full disk
 // says so: std::filesystem::copy_file reports it as an I/O error).
@@ -83,7 +83,7 @@ std::string foreign_temporary(const std::string& tmp) {
   if (::lstat(tmp.c_str(), &st) != 0)
     return errno == ENOENT ? std::string() : tmp + ": cannot be examined: " + reason_of(errno);
   if (S_ISREG(st.st_mode)) return {};
-  return tmp + ": is " + kind_of(st.st_mode) +
+  return tmp + ": is " + file_kind(st.st_mode) +
          ", where cohdem writes a temporary file; it is none of cohdem's (cohdem writes regular files only), so it "
          "is left as it is: remove or rename it, then run again";
 }

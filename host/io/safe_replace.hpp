@@ -3,10 +3,15 @@
 // renamed over PATH, and the directory is fsynced, so a crash (SIGKILL, power loss) at any
 // moment leaves either the old file or the new one at PATH, never a mixture. A stale PATH.tmp
 // left by a crash is removed by the next write and ignored by readers.
+#include <sys/types.h>
+
 #include <functional>
 #include <string>
 
 namespace cohdem::run_file_detail {
+
+// What a file of this mode is, in words ("a folder", "a FIFO (named pipe)", "a symbolic link").
+std::string file_kind(mode_t mode);
 
 // Durability of a file's data, or of the renames in a directory.
 void fsync_path(const std::string& path, bool directory);
